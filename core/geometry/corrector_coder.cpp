@@ -2,6 +2,7 @@
 
 #include "core/geometry/corrector_coder.h"
 
+#include <algorithm>
 #include <bit>
 #include <stdexcept>
 
@@ -21,7 +22,12 @@ CorrectorCoder::Models::Models() {
   for (unsigned w = 0; w < kWidths; ++w) high.emplace_back(1u << high_bits(w));
 }
 
-CorrectorCoder::CorrectorCoder() : models_(kRuleCount * 3 * kContexts) {}
+CorrectorCoder::CorrectorCoder() : models_(kRuleCount * 3 * kContexts * kSpreads) {}
+
+std::uint8_t CorrectorCoder::spread_of(std::uint64_t candidate_range, int candidates) {
+  if (candidates < 2) return 0;
+  return static_cast<std::uint8_t>(std::min<unsigned>(1 + std::bit_width(candidate_range), kSpreads - 1));
+}
 
 int CorrectorCoder::context(Rule rule, int axis, const std::array<std::int64_t, 3>& d) const {
   if (axis == 0) return 0;
@@ -38,14 +44,15 @@ void CorrectorCoder::learn(Rule rule, const std::array<std::int64_t, 3>& d) {
   for (int k = 0; k < 2; ++k) average.width16[k] += (16 * width_of(d[k]) - average.width16[k]) / 8;
 }
 
-void CorrectorCoder::encode(RangeEncoder& encoder, Rule rule, const std::array<std::int64_t, 3>& d) {
-  for (int k = 0; k < 3; ++k) encode_one(encoder, models(rule, k, context(rule, k, d)), d[k]);
+void CorrectorCoder::encode(RangeEncoder& encoder, Rule rule, const Spreads& spreads,
+                            const std::array<std::int64_t, 3>& d) {
+  for (int k = 0; k < 3; ++k) encode_one(encoder, models(rule, k, spreads[k] ? 1 : context(rule, k, d), spreads[k]), d[k]);
   learn(rule, d);
 }
 
-std::array<std::int64_t, 3> CorrectorCoder::decode(RangeDecoder& decoder, Rule rule) {
+std::array<std::int64_t, 3> CorrectorCoder::decode(RangeDecoder& decoder, Rule rule, const Spreads& spreads) {
   std::array<std::int64_t, 3> d{};
-  for (int k = 0; k < 3; ++k) d[k] = decode_one(decoder, models(rule, k, context(rule, k, d)));
+  for (int k = 0; k < 3; ++k) d[k] = decode_one(decoder, models(rule, k, spreads[k] ? 1 : context(rule, k, d), spreads[k]));
   learn(rule, d);
   return d;
 }

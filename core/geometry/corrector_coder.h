@@ -20,10 +20,17 @@ class CorrectorCoder {
   static constexpr std::int64_t kDirect = 15;  // |d| <= 15 is one symbol
   CorrectorCoder();
 
+  // How much a vertex's averaged predictions disagreed, per axis: 0 for one prediction (or
+  // DELTA, NONE), else 1 + the bit width of max - min of the candidates' predictions, at most
+  // kSpreads - 1. Disagreeing parallelograms predict a vertex poorly.
+  static constexpr int kSpreads = 6;
+  using Spreads = std::array<std::uint8_t, 3>;
+  static std::uint8_t spread_of(std::uint64_t candidate_range, int candidates);
+
   // One vertex's correctors, x y z; |d| < 2^32.
-  void encode(RangeEncoder& encoder, Rule rule, const std::array<std::int64_t, 3>& d);
+  void encode(RangeEncoder& encoder, Rule rule, const Spreads& spreads, const std::array<std::int64_t, 3>& d);
   // Any bytes give correctors with |d| < 2^32 + 16; the caller checks their range.
-  std::array<std::int64_t, 3> decode(RangeDecoder& decoder, Rule rule);
+  std::array<std::int64_t, 3> decode(RangeDecoder& decoder, Rule rule, const Spreads& spreads);
 
  private:
   static constexpr unsigned kWidths = 33;    // bit widths 0 .. 32 of |d| - 16
@@ -42,8 +49,8 @@ class CorrectorCoder {
   };
   int context(Rule rule, int axis, const std::array<std::int64_t, 3>& d) const;
   void learn(Rule rule, const std::array<std::int64_t, 3>& d);
-  Models& models(Rule rule, int axis, int context) {
-    return models_[(static_cast<int>(rule) * 3 + axis) * kContexts + context];
+  Models& models(Rule rule, int axis, int context, std::uint8_t spread) {
+    return models_[((static_cast<int>(rule) * 3 + axis) * kContexts + context) * kSpreads + spread];
   }
   void encode_one(RangeEncoder& encoder, Models& m, std::int64_t d);
   std::int64_t decode_one(RangeDecoder& decoder, Models& m);

@@ -48,10 +48,15 @@
 // prediction) is wrapped into the axis' range [-(Q_k + 1) / 2, ...] modulo Q_k + 1.
 //
 // CORRECTORS (coded with core/coding's adaptive range coder), x then y then z per position:
-// one set of models per rule, axis and context. x has one context; y and z three, chosen by
-// the bit widths of this position's earlier correctors against their running average per rule
-// (16 * (mean width - average) below -24, within +-24, above 24; the average moves 1/8 of the
-// way after each position, integer arithmetic). A corrector d in [-15, 15] is one symbol of a
+// one set of models per rule, axis, spread and context. The SPREAD of an axis says how much
+// the averaged predictions disagreed (parallelograms that disagree predict poorly): 0 for
+// one prediction and for every rule but ACROSS, else 1 + the bit width of max - min of the
+// candidates' own predictions on that axis (integers on the grid; counts of floats between
+// them in lossless mode), at most 5. With a spread above 0 the context is 1; otherwise x has
+// one context (0) and y and z three, chosen by the bit widths of this position's earlier
+// correctors against their running average per rule (16 * (mean width - average) below -24,
+// within +-24, above 24; the average moves 1/8 of the way after each position, integer
+// arithmetic). A corrector d in [-15, 15] is one symbol of a
 // 32-symbol adaptive alphabet; otherwise symbol 31 (escape), then |d| - 16 as: its bit width
 // w (adaptive: the high bits), up to three bits below its leading one (adaptive, per w), the
 // remaining low bits raw, and the sign (adaptive).
@@ -65,7 +70,9 @@
 // (documented fallback; no prediction).
 //
 // SECTION BYTES (one section of the PSCM container, version 2; little-endian):
-//   u8 mode (1 quantized, 2 lossless float32, 3 raw float64);
+//   u8 mode (low 4 bits: 1 quantized, 2 lossless float32, 3 raw float64; high 4 bits: the
+//      corrector contexts' revision, 0 without spreads (files written before December 2026),
+//      1 as described above; always 0 for raw float64);
 //   quantized only: u8 bits, u8 convention (1 polystream, 2 draco), 6 x f64 (min xyz, max xyz);
 //   then the range-coded correctors (modes 1, 2) or the raw doubles (mode 3) to the end.
 
@@ -105,7 +112,10 @@ struct Quantization {
 
 struct CodedGeometry {
   enum class Mode : std::uint8_t { quantized = 1, float32 = 2, float64 = 3 };
+  // Which corrector contexts the stream uses (SECTION BYTES above); encoders write the latest.
+  static constexpr std::uint8_t kLatestRevision = 1;
   Mode mode = Mode::quantized;
+  std::uint8_t revision = kLatestRevision;  // modes 1 and 2
   Quantization quantization;          // quantized only
   std::vector<std::uint8_t> stream;   // range-coded correctors, or raw doubles (float64)
   bool operator==(const CodedGeometry&) const = default;

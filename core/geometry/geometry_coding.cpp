@@ -35,44 +35,66 @@ bool fits_float(double value) {
 // The floor of a / b for b > 0 (integer division truncates towards zero).
 std::int64_t floor_divide(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
+// A prediction and how much its candidates disagreed (CorrectorCoder::spread_of).
+template <typename T>
+struct Predicted {
+  T value;
+  std::uint8_t spread = 0;
+};
+
 // Quantized: integers, the candidates' mean rounded, clamped into [0, top].
-std::int64_t predict_grid(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& q, int k,
-                          std::uint32_t top) {
-  if (p.count == 0) return 0;
-  std::int64_t sum = 0;
+Predicted<std::int64_t> predict_grid(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& q, int k,
+                                     std::uint32_t top) {
+  if (p.count == 0) return {0};
+  std::int64_t sum = 0, low = INT64_MAX, high = INT64_MIN;
   for (int c = 0; c < p.count; ++c) {
     const geometry::Candidate& candidate = p.candidates[c];
-    const std::int64_t p1 = q[candidate.p1][k];
-    if (p.rule == Rule::delta || p.rule == Rule::none) {
-      sum += p1;
-      continue;
+    std::int64_t value = q[candidate.p1][k];
+    if (p.rule != Rule::delta && p.rule != Rule::none) {
+      const std::int64_t p1 = value, p2 = q[candidate.p2][k], p3 = q[candidate.p3][k];
+      value = p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;
     }
-    const std::int64_t p2 = q[candidate.p2][k], p3 = q[candidate.p3][k];
-    sum += p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;
+    sum += value;
+    low = std::min(low, value);
+    high = std::max(high, value);
   }
   const std::int64_t prediction = floor_divide(2 * sum + p.count, 2 * std::int64_t(p.count));
-  return prediction < 0 ? 0 : prediction > top ? top : prediction;
+  return {prediction < 0 ? 0 : prediction > top ? top : prediction,
+          CorrectorCoder::spread_of(static_cast<std::uint64_t>(high - low), p.rule == Rule::across ? p.count : 1)};
 }
 
-// Lossless: double arithmetic on the decoded floats (the candidates' mean), rounded to a float.
-float predict_float(const PlannedVertex& p, const std::vector<std::array<float, 3>>& x, int k) {
-  if (p.count == 0) return 0.f;
+// A double as the nearest float, NaN kept and the range clamped (converting a larger double
+// to float is undefined).
+float clamp_to_float(double value) {
+  if (value > FLT_MAX) return FLT_MAX;
+  if (value < -FLT_MAX) return -FLT_MAX;
+  return static_cast<float>(value);
+}
+
+std::uint32_t ordered(float value);
+
+// Lossless: double arithmetic on the decoded floats (the candidates' mean), rounded to a float;
+// the spread counts the floats between the candidates' own predictions.
+Predicted<float> predict_float(const PlannedVertex& p, const std::vector<std::array<float, 3>>& x, int k) {
+  if (p.count == 0) return {0.f};
   double sum = 0;
+  std::uint32_t low = UINT32_MAX, high = 0;
   for (int c = 0; c < p.count; ++c) {
     const geometry::Candidate& candidate = p.candidates[c];
-    const double p1 = x[candidate.p1][k];
-    if (p.rule == Rule::delta || p.rule == Rule::none) {
-      sum += p1;
-      continue;
+    double value = x[candidate.p1][k];
+    if (p.rule != Rule::delta && p.rule != Rule::none) {
+      const double p1 = value, p2 = x[candidate.p2][k], p3 = x[candidate.p3][k];
+      value = p1 + (double(candidate.coefficient) / 65536.0) * (p1 - p2) - (p2 - p3);
     }
-    const double p2 = x[candidate.p2][k], p3 = x[candidate.p3][k];
-    sum += p1 + (double(candidate.coefficient) / 65536.0) * (p1 - p2) - (p2 - p3);
+    sum += value;
+    const std::uint32_t code = ordered(clamp_to_float(value));
+    low = std::min(low, code);
+    high = std::max(high, code);
   }
   const double prediction = sum / p.count;
-  if (std::isnan(prediction)) return x[p.candidates[0].p1][k];
-  if (prediction > FLT_MAX) return FLT_MAX;  // converting a larger double to float is undefined
-  if (prediction < -FLT_MAX) return -FLT_MAX;
-  return static_cast<float>(prediction);
+  const std::uint8_t spread = CorrectorCoder::spread_of(high - low, p.count);
+  if (std::isnan(prediction)) return {x[p.candidates[0].p1][k], spread};
+  return {clamp_to_float(prediction), spread};
 }
 
 // Float bits to integers in the floats' order (-NaN < -inf < ... < -0 < +0 < ... < +inf < NaN).
@@ -120,6 +142,7 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     for (const auto& p : positions) floats = floats && fits_float(p[0]) && fits_float(p[1]) && fits_float(p[2]);
   if (options.lossless && !floats) {
     coded.mode = CodedGeometry::Mode::float64;
+    coded.revision = 0;
     coded.stream.resize(std::size_t(n) * 24);
     if (n) std::memcpy(coded.stream.data(), positions.data(), coded.stream.size());  // 3 doubles each, packed
     if (stats) {
@@ -139,9 +162,13 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
       for (int k = 0; k < 3; ++k) x[v][k] = static_cast<float>(positions[v][k]);
     for (const PlannedVertex& p : plan) {
       std::array<std::int64_t, 3> d;
-      for (int k = 0; k < 3; ++k)
-        d[k] = static_cast<std::int32_t>(ordered(x[p.vertex][k]) - ordered(predict_float(p, x, k)));
-      correctors.encode(encoder, p.rule, d);
+      CorrectorCoder::Spreads spreads;
+      for (int k = 0; k < 3; ++k) {
+        const Predicted<float> prediction = predict_float(p, x, k);
+        d[k] = static_cast<std::int32_t>(ordered(x[p.vertex][k]) - ordered(prediction.value));
+        spreads[k] = prediction.spread;
+      }
+      correctors.encode(encoder, p.rule, spreads, d);
     }
   } else {
     coded.mode = CodedGeometry::Mode::quantized;
@@ -153,13 +180,16 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
       for (int k = 0; k < 3; ++k) q[v][k] = grid.quantize(positions[v][k], k);
     for (const PlannedVertex& p : plan) {
       std::array<std::int64_t, 3> d;
+      CorrectorCoder::Spreads spreads;
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1, low = -(range / 2);
-        d[k] = std::int64_t(q[p.vertex][k]) - predict_grid(p, q, k, top[k]);
+        const Predicted<std::int64_t> prediction = predict_grid(p, q, k, top[k]);
+        d[k] = std::int64_t(q[p.vertex][k]) - prediction.value;
+        spreads[k] = prediction.spread;
         if (d[k] < low) d[k] += range;
         else if (d[k] > low + range - 1) d[k] -= range;
       }
-      correctors.encode(encoder, p.rule, d);
+      correctors.encode(encoder, p.rule, spreads, d);
     }
   }
   coded.stream = encoder.finish();
@@ -202,9 +232,15 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     std::vector<std::array<float, 3>> x(vertex_count);
     for (std::size_t i = 0; i < plan.size(); ++i) {
       const PlannedVertex& p = plan[i];
-      const std::array<std::int64_t, 3> d = correctors.decode(decoder, p.rule);
+      std::array<Predicted<float>, 3> prediction;
+      CorrectorCoder::Spreads spreads;
       for (int k = 0; k < 3; ++k) {
-        x[p.vertex][k] = from_ordered(ordered(predict_float(p, x, k)) + static_cast<std::uint32_t>(d[k]));
+        prediction[k] = predict_float(p, x, k);
+        spreads[k] = coded.revision == 0 ? 0 : prediction[k].spread;
+      }
+      const std::array<std::int64_t, 3> d = correctors.decode(decoder, p.rule, spreads);
+      for (int k = 0; k < 3; ++k) {
+        x[p.vertex][k] = from_ordered(ordered(prediction[k].value) + static_cast<std::uint32_t>(d[k]));
         positions[p.vertex][k] = x[p.vertex][k];
       }
       if ((i & 1023) == 1023) check();
@@ -215,10 +251,16 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
     for (std::size_t i = 0; i < plan.size(); ++i) {
       const PlannedVertex& p = plan[i];
-      const std::array<std::int64_t, 3> d = correctors.decode(decoder, p.rule);
+      std::array<Predicted<std::int64_t>, 3> prediction;
+      CorrectorCoder::Spreads spreads;
+      for (int k = 0; k < 3; ++k) {
+        prediction[k] = predict_grid(p, q, k, top[k]);
+        spreads[k] = coded.revision == 0 ? 0 : prediction[k].spread;
+      }
+      const std::array<std::int64_t, 3> d = correctors.decode(decoder, p.rule, spreads);
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1;
-        std::int64_t value = predict_grid(p, q, k, top[k]) + d[k];
+        std::int64_t value = prediction[k].value + d[k];
         if (value < 0) value += range;
         else if (value >= range) value -= range;
         if (value < 0 || value >= range)

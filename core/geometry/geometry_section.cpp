@@ -30,7 +30,8 @@ std::vector<std::uint8_t> write_geometry_section(const CodedGeometry& coded) {
   const std::size_t header = geometry_header_size(coded.mode);
   std::vector<std::uint8_t> out(header + coded.stream.size());
   std::uint8_t* at = out.data();
-  put(at, static_cast<std::uint8_t>(coded.mode));
+  const unsigned revision = coded.mode == CodedGeometry::Mode::float64 ? 0u : coded.revision;
+  put(at, static_cast<std::uint8_t>(static_cast<unsigned>(coded.mode) | revision << 4));
   if (coded.mode == CodedGeometry::Mode::quantized) {
     put(at, static_cast<std::uint8_t>(coded.quantization.bits));
     put(at, static_cast<std::uint8_t>(coded.quantization.convention));
@@ -47,11 +48,17 @@ CodedGeometry read_geometry_section(std::span<const std::uint8_t> bytes, const s
                       section_offset);
   CodedGeometry coded;
   const std::uint64_t mode_at = cursor.offset();
-  const auto mode = cursor.read_le<std::uint8_t>("the geometry mode");
+  const auto mode_byte = cursor.read_le<std::uint8_t>("the geometry mode");
+  const unsigned mode = mode_byte & 0x0Fu, revision = mode_byte >> 4;
   if (mode < 1 || mode > 3)
     throw Error(source, Location::byte(mode_at),
                 "unknown geometry mode " + std::to_string(mode) + " (expected 1 quantized, 2 float32, 3 float64)");
+  if (revision > CodedGeometry::kLatestRevision || (mode == 3 && revision != 0))
+    throw Error(source, Location::byte(mode_at),
+                "unknown corrector contexts revision " + std::to_string(revision) + " for geometry mode " +
+                    std::to_string(mode) + " (expected 0 or 1; 0 for float64)");
   coded.mode = static_cast<CodedGeometry::Mode>(mode);
+  coded.revision = static_cast<std::uint8_t>(revision);
   if (coded.mode == CodedGeometry::Mode::quantized) {
     const std::uint64_t bits_at = cursor.offset();
     const auto bits = cursor.read_le<std::uint8_t>("the quantization bits");

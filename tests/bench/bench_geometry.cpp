@@ -74,6 +74,15 @@ std::vector<std::uint32_t> fan_triangles(const IndexedMesh& mesh) {
   return triangles;
 }
 
+IndexedMesh positions_and_faces(const IndexedMesh& mesh) {
+  IndexedMesh bare;
+  bare.positions = mesh.positions;
+  bare.position_type = mesh.position_type;
+  bare.face_offsets = mesh.face_offsets;
+  bare.face_vertices = mesh.face_vertices;
+  return bare;
+}
+
 ConnectivityOptions polystream_options(unsigned bits, bool lossless = false) {
   ConnectivityOptions options;
   options.geometry.bits = bits;
@@ -290,7 +299,10 @@ int main(int argc, char** argv) {
   std::printf("%-20s %4s | %9s | %9s %7s %9s %7s | %9s %7s | %12s %12s | %12s %12s\n", "mesh", "bits", "polystrm",
               "draco-10", "ours/", "draco-7", "ours/", "meshopt", "ours/", "draco10 enc/", "dec/", "meshopt enc/",
               "dec/");
-  for (const auto& [path, mesh] : meshes) {
+  for (const auto& [path, decorated] : meshes) {
+    // Draco is given positions and faces only: so is Polystream here (its lossless raw
+    // attribute section would otherwise count normals, texture coordinates and colours).
+    const IndexedMesh mesh = positions_and_faces(decorated);
     const std::vector<std::uint32_t> triangles = fan_triangles(mesh);
     const std::unique_ptr<draco::Mesh> dmesh = draco_mesh(mesh, triangles);
     for (const unsigned bits : {10u, 12u, 14u, 16u}) {

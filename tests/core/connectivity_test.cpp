@@ -430,6 +430,18 @@ TEST(ConnectivityGolden, Version3FilesDecodeAndReencodeByteForByte) {
   }
 }
 
+TEST(ConnectivityGolden, Revision0GeometryStillDecodes) {
+  // Written by container version 3 before the corrector contexts had spreads (revision 0).
+  const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_v3_revision0_facefixer.pscm";
+  const CodedMesh coded = read_coded_mesh(read_bytes(path), path);
+  EXPECT_EQ(coded.geometry.revision, 0);
+  const CodedMesh now = encode_mesh(golden_mesh(), with(ConnectivityCoder::face_fixer, false));
+  EXPECT_EQ(now.geometry.revision, CodedGeometry::kLatestRevision);
+  EXPECT_NE(now.geometry.stream, coded.geometry.stream);
+  const MeshComparison comparison = compare_meshes(decode_mesh(now, "now"), decode_mesh(coded, path));
+  EXPECT_TRUE(comparison.equal) << comparison.first_difference;
+}
+
 TEST(ConnectivityGolden, Version2FilesStillDecode) {
   // Written by container version 2 (no attribute block, no CRC-32s) before version 3 existed.
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_v2_facefixer.pscm";
@@ -439,7 +451,12 @@ TEST(ConnectivityGolden, Version2FilesStillDecode) {
   EXPECT_TRUE(coded.attributes.empty());
   const CodedMesh now = encode_mesh(golden_mesh(), with(ConnectivityCoder::face_fixer));
   EXPECT_EQ(now.connectivity, coded.connectivity);
-  EXPECT_EQ(now.geometry, coded.geometry);
+  // Its geometry uses the corrector contexts of revision 0 (no spreads) and decodes to exactly
+  // what today's encoding decodes to.
+  EXPECT_EQ(coded.geometry.revision, 0);
+  EXPECT_EQ(now.geometry.revision, CodedGeometry::kLatestRevision);
+  const MeshComparison comparison = compare_meshes(decode_mesh(now, "now"), decode_mesh(coded, path));
+  EXPECT_TRUE(comparison.equal) << comparison.first_difference;
 }
 
 }  // namespace

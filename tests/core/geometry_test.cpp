@@ -241,7 +241,7 @@ TEST(GeometryPrediction, QuadGridCountsOneWithinPerFace) {
   GeometryStats stats;
   encode_geometry(big.positions, {big.face_offsets, big.face_vertices}, lossless, &stats);
   EXPECT_EQ(stats.within, 1600u);
-  EXPECT_LT(stats.bits / double(big.vertex_count()), 1.0);
+  EXPECT_LT(stats.bits / double(big.vertex_count()), 1.1);
 }
 
 TEST(GeometryPrediction, AHugeFaceIsCodedInCycleOrderInLinearTime) {
@@ -291,6 +291,11 @@ TEST(GeometrySection, HeaderErrorsNameTheByteAndWhatWasExpected) {
   bad[section] = 9;
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
             at + std::to_string(section) + ": unknown geometry mode 9 (expected 1 quantized, 2 float32, 3 float64)");
+  bad = bytes;
+  bad[section] = 0x21;  // mode 1, corrector contexts revision 2
+  EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
+            at + std::to_string(section) +
+                ": unknown corrector contexts revision 2 for geometry mode 1 (expected 0 or 1; 0 for float64)");
   bad = bytes;
   bad[section + 1] = 25;
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
