@@ -83,8 +83,10 @@ DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& lim
     const double base = decoder.bits_spent();
     Machine machine(header.focus, trace ? &raw : nullptr);
     SymbolCoder coder(header, limits.corners);
-    const auto mark = [&] {  // the steps just taken end at this point of the stream
-      bits.resize(machine.trace_steps(), decoder.bits_spent() - base);
+    // The steps just taken end at this point of the stream (traces only: bits_spent() takes a
+    // logarithm, a tenth of the decoding time if done at every step).
+    const auto mark = [&] {
+      if (trace) bits.resize(machine.trace_steps(), decoder.bits_spent() - base);
     };
     const auto new_vertex = [&](std::uint32_t degree) {
       if (vertices >= limits.corners) fail("more vertices than the mesh has corners");
@@ -108,12 +110,12 @@ DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& lim
     };
     for (std::uint32_t component = 0; component < header.components; ++component) {
       const std::uint32_t du = coder.decode_vertex(decoder, kInitialVertexContext);
-      const double after_u = decoder.bits_spent() - base;
+      const double after_u = trace ? decoder.bits_spent() - base : 0.0;
       const std::uint32_t dv = coder.decode_vertex(decoder, kInitialVertexContext);
       const std::uint32_t u = new_vertex(du), v = new_vertex(dv);
       machine.start_component(u, du, v, dv);
       mark();
-      bits[bits.size() - 2] = after_u;
+      if (trace) bits[bits.size() - 2] = after_u;
       while (machine.has_active()) {
         if (decoder.overrun()) fail("the stream ends inside a component");
         if (machine.active_slots() == 0) {

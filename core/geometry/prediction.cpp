@@ -67,9 +67,13 @@ class Planner {
   }
 
  private:
+  // Corner i + shift of the face's cycle. |shift| <= 3 here, so a few subtractions replace the
+  // two divisions of a modulo (this is the planner's innermost operation).
   std::uint32_t at(std::uint32_t face_begin, std::uint32_t n, std::uint32_t i, int shift) const {
-    const std::uint32_t k = static_cast<std::uint32_t>((std::int64_t(i) + shift % std::int64_t(n) + n) % n);
-    return faces_.vertices[face_begin + k];
+    std::int64_t k = std::int64_t(i) + shift;
+    while (k < 0) k += n;
+    while (k >= std::int64_t(n)) k -= n;
+    return faces_.vertices[face_begin + static_cast<std::uint32_t>(k)];
   }
   bool known(std::uint32_t v) const { return decoded_[v] != 0; }
 
@@ -111,9 +115,10 @@ class Planner {
       const std::uint32_t g_begin = faces_.offsets[g], g_n = faces_.offsets[g + 1] - g_begin;
       const std::uint32_t j = index_.corner[e] - g_begin;
       for (const int side : {-1, 1}) {
+        if (g_n < 4) break;  // no within rule in a triangle
         const std::uint32_t p1 = at(g_begin, g_n, j, side), p2 = at(g_begin, g_n, j, 2 * side),
                             p3 = at(g_begin, g_n, j, 3 * side);
-        if (g_n >= 4 && known(p1) && known(p2) && known(p3) && p1 != v && p2 != v && p3 != v)
+        if (known(p1) && known(p2) && known(p3) && p1 != v && p2 != v && p3 != v)
           add(within, {p1, p2, p3, polygon_coefficient(g_n)});
         if (g_n == 4) break;  // a quad's two sides give the same parallelogram
       }
