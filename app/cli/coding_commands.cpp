@@ -83,6 +83,7 @@ int encode(const EncodeOptions& options) {
     report["within_share"] = stats.geometry.within_share();
     report["predictions"] = {{"within", stats.geometry.within}, {"across", stats.geometry.across},
                              {"delta", stats.geometry.delta}, {"none", stats.geometry.none}};
+    report["selections"] = {{"coded", stats.geometry.selections}, {"subsets", stats.geometry.subsets}};
     report["attribute_bytes"] = coded.attributes.size();
     report["total_bytes"] = bytes.size();
     report["bpv_connectivity"] = connectivity_bits / vertices;

@@ -22,7 +22,17 @@ CorrectorCoder::Models::Models() {
   for (unsigned w = 0; w < kWidths; ++w) high.emplace_back(1u << high_bits(w));
 }
 
-CorrectorCoder::CorrectorCoder() : models_(kRuleCount * 3 * kContexts * kSpreads) {}
+CorrectorCoder::CorrectorCoder() : models_(kRuleCount * 3 * kContexts * kSpreads) {
+  for (int count = 2; count <= kMaxCandidates; ++count) selections_.emplace_back((1u << count) - 1);
+}
+
+void CorrectorCoder::encode_selection(RangeEncoder& encoder, int candidates, unsigned mask) {
+  selections_[candidates - 2].encode(encoder, mask - 1);
+}
+
+unsigned CorrectorCoder::decode_selection(RangeDecoder& decoder, int candidates) {
+  return selections_[candidates - 2].decode(decoder) + 1;
+}
 
 std::uint8_t CorrectorCoder::spread_of(std::uint64_t candidate_range, int candidates) {
   if (candidates < 2) return 0;

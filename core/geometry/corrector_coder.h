@@ -6,6 +6,7 @@
 // earlier axes' correctors were against their running average (a poor prediction is usually
 // poor on every axis).
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -26,6 +27,17 @@ class CorrectorCoder {
   static constexpr int kSpreads = 6;
   using Spreads = std::array<std::uint8_t, 3>;
   static std::uint8_t spread_of(std::uint64_t candidate_range, int candidates);
+
+  // Whether the encoder chooses which of a vertex's predictions to average (quantized mode):
+  // ACROSS with two or more parallelograms that disagree by at least 8 grid steps on an axis
+  // (a crease or an irregular triangulation between them).
+  static bool selectable(Rule rule, int candidates, const Spreads& spreads) {
+    return rule == Rule::across && candidates >= 2 &&
+           std::max({spreads[0], spreads[1], spreads[2]}) == kSpreads - 1;
+  }
+  // The chosen subset as a mask (bit c: candidate c; not 0), one symbol per candidate count.
+  void encode_selection(RangeEncoder& encoder, int candidates, unsigned mask);
+  unsigned decode_selection(RangeDecoder& decoder, int candidates);
 
   // One vertex's correctors, x y z; |d| < 2^32.
   void encode(RangeEncoder& encoder, Rule rule, const Spreads& spreads, const std::array<std::int64_t, 3>& d);
@@ -55,6 +67,7 @@ class CorrectorCoder {
   void encode_one(RangeEncoder& encoder, Models& m, std::int64_t d);
   std::int64_t decode_one(RangeDecoder& decoder, Models& m);
   std::vector<Models> models_;
+  std::vector<SymbolModel> selections_;  // per candidate count 2 .. kMaxCandidates
   Average averages_[kRuleCount];
 };
 

@@ -43,7 +43,13 @@
 //   NONE    nothing of the face is decoded (a component's start) or the vertex is in no face:
 //           the previously coded position (the grid origin for the very first).
 // WITHIN and ACROSS average every prediction of their kind found (at most 4, faces in order;
-// only the first 256 faces around a vertex are looked at, for bounded work).
+// only the first 256 faces around a vertex are looked at, for bounded work). SELECTION
+// (quantized mode; after Draco's constrained multi-parallelogram): when an ACROSS vertex has
+// two or more parallelograms whose own predictions differ by 8 grid steps or more on some
+// axis (spread 5 below: a crease or a skewed triangulation between them), the encoder picks
+// the subset to average, the one whose correctors have the fewest bits in all (sum of their
+// magnitudes' bit widths; ties: more candidates, then the larger mask), and codes it before
+// the correctors as mask - 1 (bit c: candidate c) in an adaptive model per candidate count.
 // Quantized predictions are integers clamped into the grid; the corrector (actual -
 // prediction) is wrapped into the axis' range [-(Q_k + 1) / 2, ...] modulo Q_k + 1.
 //
@@ -124,6 +130,8 @@ struct CodedGeometry {
 // Per prediction rule: how many vertices used it. Bits are the range coder's exact costs.
 struct GeometryStats {
   std::uint64_t within = 0, across = 0, delta = 0, none = 0;
+  // SELECTION: vertices whose subset was coded, and those of them not averaging every candidate.
+  std::uint64_t selections = 0, subsets = 0;
   double bits = 0;  // 8 * section bytes
   std::uint64_t vertices() const { return within + across + delta + none; }
   double within_share() const { return vertices() ? double(within) / double(vertices()) : 0.0; }

@@ -42,25 +42,78 @@ struct Predicted {
   std::uint8_t spread = 0;
 };
 
-// Quantized: integers, the candidates' mean rounded, clamped into [0, top].
-Predicted<std::int64_t> predict_grid(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& q, int k,
-                                     std::uint32_t top) {
-  if (p.count == 0) return {0};
-  std::int64_t sum = 0, low = INT64_MAX, high = INT64_MIN;
-  for (int c = 0; c < p.count; ++c) {
-    const geometry::Candidate& candidate = p.candidates[c];
-    std::int64_t value = q[candidate.p1][k];
-    if (p.rule != Rule::delta && p.rule != Rule::none) {
-      const std::int64_t p1 = value, p2 = q[candidate.p2][k], p3 = q[candidate.p3][k];
-      value = p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;
+// Quantized: each candidate's own prediction per axis, integers.
+struct GridCandidates {
+  std::array<std::array<std::int64_t, geometry::kMaxCandidates>, 3> value{};
+  int count = 0;
+  CorrectorCoder::Spreads spreads{};
+};
+
+GridCandidates grid_candidates(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& q) {
+  GridCandidates g;
+  g.count = p.count;
+  for (int k = 0; k < 3; ++k) {
+    std::int64_t low = INT64_MAX, high = INT64_MIN;
+    for (int c = 0; c < p.count; ++c) {
+      const geometry::Candidate& candidate = p.candidates[c];
+      std::int64_t value = q[candidate.p1][k];
+      if (p.rule != Rule::delta && p.rule != Rule::none) {
+        const std::int64_t p1 = value, p2 = q[candidate.p2][k], p3 = q[candidate.p3][k];
+        value = p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;
+      }
+      g.value[k][c] = value;
+      low = std::min(low, value);
+      high = std::max(high, value);
     }
-    sum += value;
-    low = std::min(low, value);
-    high = std::max(high, value);
+    if (p.count)
+      g.spreads[k] = CorrectorCoder::spread_of(static_cast<std::uint64_t>(high - low), p.rule == Rule::across ? p.count : 1);
   }
-  const std::int64_t prediction = floor_divide(2 * sum + p.count, 2 * std::int64_t(p.count));
-  return {prediction < 0 ? 0 : prediction > top ? top : prediction,
-          CorrectorCoder::spread_of(static_cast<std::uint64_t>(high - low), p.rule == Rule::across ? p.count : 1)};
+  return g;
+}
+
+// The mean of the candidates in `mask` (bit c: candidate c) rounded, clamped into [0, top].
+std::int64_t grid_prediction(const GridCandidates& g, int k, unsigned mask, std::uint32_t top) {
+  std::int64_t sum = 0, used = 0;
+  for (int c = 0; c < g.count; ++c)
+    if (mask >> c & 1u) {
+      sum += g.value[k][c];
+      ++used;
+    }
+  if (used == 0) return 0;
+  const std::int64_t prediction = floor_divide(2 * sum + used, 2 * used);
+  return prediction < 0 ? 0 : prediction > top ? top : prediction;
+}
+
+unsigned all_candidates(const GridCandidates& g) { return (1u << g.count) - 1; }
+
+// The corrector of `actual` against `prediction`, wrapped into the axis' range.
+std::int64_t wrapped_corrector(std::int64_t actual, std::int64_t prediction, std::uint32_t top) {
+  const std::int64_t range = std::int64_t(top) + 1, low = -(range / 2);
+  std::int64_t d = actual - prediction;
+  if (d < low) d += range;
+  else if (d > low + range - 1) d -= range;
+  return d;
+}
+
+// The encoder's choice of candidates when it may choose (CorrectorCoder::selectable): the
+// subset whose correctors are shortest (sum of bit widths; ties: the most candidates first,
+// then the lowest mask).
+unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32_t, 3>& actual,
+                           const std::array<std::uint32_t, 3>& top) {
+  unsigned best = all_candidates(g);
+  int best_cost = INT32_MAX;
+  for (unsigned mask = all_candidates(g); mask > 0; --mask) {
+    int cost = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t d = wrapped_corrector(actual[k], grid_prediction(g, k, mask, top[k]), top[k]);
+      cost += static_cast<int>(std::bit_width(static_cast<std::uint64_t>(d < 0 ? -d : d)));
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = mask;
+    }
+  }
+  return best;
 }
 
 // A double as the nearest float, NaN kept and the range clamped (converting a larger double
@@ -153,6 +206,7 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     return coded;
   }
   const std::vector<PlannedVertex> plan = geometry::plan_prediction(n, faces);
+  std::uint64_t selections = 0, subsets = 0;
   RangeEncoder encoder;
   CorrectorCoder correctors;
   if (options.lossless) {
@@ -179,23 +233,25 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     for (std::uint32_t v = 0; v < n; ++v)
       for (int k = 0; k < 3; ++k) q[v][k] = grid.quantize(positions[v][k], k);
     for (const PlannedVertex& p : plan) {
-      std::array<std::int64_t, 3> d;
-      CorrectorCoder::Spreads spreads;
-      for (int k = 0; k < 3; ++k) {
-        const std::int64_t range = std::int64_t(top[k]) + 1, low = -(range / 2);
-        const Predicted<std::int64_t> prediction = predict_grid(p, q, k, top[k]);
-        d[k] = std::int64_t(q[p.vertex][k]) - prediction.value;
-        spreads[k] = prediction.spread;
-        if (d[k] < low) d[k] += range;
-        else if (d[k] > low + range - 1) d[k] -= range;
+      const GridCandidates g = grid_candidates(p, q);
+      unsigned mask = all_candidates(g);
+      if (CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
+        mask = choose_candidates(g, q[p.vertex], top);
+        correctors.encode_selection(encoder, g.count, mask);
+        ++selections;
+        subsets += mask != all_candidates(g);
       }
-      correctors.encode(encoder, p.rule, spreads, d);
+      std::array<std::int64_t, 3> d;
+      for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[p.vertex][k], grid_prediction(g, k, mask, top[k]), top[k]);
+      correctors.encode(encoder, p.rule, g.spreads, d);
     }
   }
   coded.stream = encoder.finish();
   if (stats) {
     *stats = {};
     count_rules(plan, *stats);
+    stats->selections = selections;
+    stats->subsets = subsets;
     stats->bits = 8.0 * double(coded.stream.size() + geometry_header_size(coded.mode));
   }
   return coded;
@@ -223,6 +279,7 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
   for (const std::uint32_t v : faces.vertices)
     if (v >= vertex_count) throw std::logic_error("decode_geometry: a face references a missing vertex");
   const std::vector<PlannedVertex> plan = geometry::plan_prediction(vertex_count, faces);
+  std::uint64_t selections = 0, subsets = 0;
   RangeDecoder decoder(coded.stream);
   CorrectorCoder correctors;
   positions.resize(vertex_count);
@@ -251,16 +308,18 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
     for (std::size_t i = 0; i < plan.size(); ++i) {
       const PlannedVertex& p = plan[i];
-      std::array<Predicted<std::int64_t>, 3> prediction;
-      CorrectorCoder::Spreads spreads;
-      for (int k = 0; k < 3; ++k) {
-        prediction[k] = predict_grid(p, q, k, top[k]);
-        spreads[k] = coded.revision == 0 ? 0 : prediction[k].spread;
+      GridCandidates g = grid_candidates(p, q);
+      if (coded.revision == 0) g.spreads = {};
+      unsigned mask = all_candidates(g);
+      if (coded.revision > 0 && CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
+        mask = correctors.decode_selection(decoder, g.count);
+        ++selections;
+        subsets += mask != all_candidates(g);
       }
-      const std::array<std::int64_t, 3> d = correctors.decode(decoder, p.rule, spreads);
+      const std::array<std::int64_t, 3> d = correctors.decode(decoder, p.rule, g.spreads);
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1;
-        std::int64_t value = prediction[k].value + d[k];
+        std::int64_t value = grid_prediction(g, k, mask, top[k]) + d[k];
         if (value < 0) value += range;
         else if (value >= range) value -= range;
         if (value < 0 || value >= range)
@@ -277,6 +336,8 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
   if (stats) {
     *stats = {};
     count_rules(plan, *stats);
+    stats->selections = selections;
+    stats->subsets = subsets;
     stats->bits = 8.0 * double(coded.stream.size() + geometry_header_size(coded.mode));
   }
   return positions;

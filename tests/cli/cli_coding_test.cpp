@@ -21,7 +21,7 @@ TEST(CliCoding, EveryCoderRoundTripsAGeneratedMeshToTheSameMesh) {
     const auto report = nlohmann::json::parse(encoded.out);
     for (const char* key : {"coder", "vertices", "faces", "connectivity_bits", "geometry_bits", "total_bytes",
                             "bpv_connectivity", "bpv_geometry", "bpv_total", "bits", "within_share", "encode_seconds",
-                            "splits", "merges"})
+                            "splits", "merges", "predictions", "selections"})
       EXPECT_TRUE(report.contains(key)) << key;
     EXPECT_EQ(report["coder"], coder);
     EXPECT_EQ(report["faces"], 300);

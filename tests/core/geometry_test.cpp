@@ -7,8 +7,12 @@
 #include <bit>
 #include <cfloat>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <random>
 
@@ -277,6 +281,76 @@ TEST(GeometryPrediction, TrianglesPredictAcrossAndIsolatedVerticesFromTheLastOne
   const std::vector<std::array<double, 3>> cloud = {{0, 0, 0}, {1, 0, 0}, {2, 1, 0}};
   encode_geometry(cloud, {}, {}, &stats);
   EXPECT_EQ(stats.none, 3u);
+}
+
+// A triangulated sheet folded by 90 degrees along x = 0 (a crease), each cell's diagonal chosen
+// at random: parallelograms across the crease and across skewed diagonals disagree.
+IndexedMesh folded_sheet(int cells) {
+  IndexedMesh mesh;
+  for (int j = 0; j <= cells; ++j)
+    for (int i = 0; i <= cells; ++i) {
+      const double x = i - cells / 2;
+      mesh.positions.push_back({x <= 0 ? x : 0.0, double(j), x <= 0 ? 0.0 : x});
+    }
+  std::uint32_t state = 12345;
+  const auto id = [&](int i, int j) { return std::uint32_t(j * (cells + 1) + i); };
+  for (int j = 0; j < cells; ++j)
+    for (int i = 0; i < cells; ++i) {
+      state = state * 1664525u + 1013904223u;
+      const std::uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if (state >> 31) {
+        coding_fixtures::add(mesh, {a, b, c});
+        coding_fixtures::add(mesh, {a, c, d});
+      } else {
+        coding_fixtures::add(mesh, {a, b, d});
+        coding_fixtures::add(mesh, {b, c, d});
+      }
+    }
+  return mesh;
+}
+
+TEST(GeometryPrediction, DisagreeingParallelogramsAreSelectedAndDecodeExactly) {
+  const IndexedMesh sheet = folded_sheet(24);
+  for (const unsigned bits : {8u, 12u, 16u}) {
+    SCOPED_TRACE(bits);
+    GeometryOptions options;
+    options.bits = bits;
+    GeometryStats encoded, decoded;
+    const GeometryFaces faces{sheet.face_offsets, sheet.face_vertices};
+    const CodedGeometry coded = encode_geometry(sheet.positions, faces, options, &encoded);
+    // The crease is 8 grid steps or more away from some parallelograms' predictions: chosen.
+    EXPECT_GT(encoded.selections, 0u);
+    EXPECT_GT(encoded.subsets, 0u);
+    EXPECT_LE(encoded.subsets, encoded.selections);
+    const auto positions = decode_geometry(read_geometry_section(write_geometry_section(coded), "s", 0),
+                                           std::uint32_t(sheet.vertex_count()), faces, "s", 0, &decoded);
+    EXPECT_EQ(decoded.selections, encoded.selections);
+    EXPECT_EQ(decoded.subsets, encoded.subsets);
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      for (int k = 0; k < 3; ++k)
+        ASSERT_LE(std::fabs(positions[v][k] - sheet.positions[v][k]), coded.quantization.step() / 2 + 1e-12) << v;
+  }
+  // A plane: every parallelogram agrees, nothing to select.
+  const IndexedMesh flat = coding_fixtures::triangle_grid(12, 12);
+  GeometryStats stats;
+  encode_geometry(flat.positions, {flat.face_offsets, flat.face_vertices}, {}, &stats);
+  EXPECT_EQ(stats.selections, 0u);
+}
+
+// The quantized section's bytes are frozen (revision 1: spreads and selections).
+TEST(GeometryGolden, AFoldedSheetAt12BitsEncodesByteForByte) {
+  const IndexedMesh sheet = folded_sheet(16);
+  const std::vector<std::uint8_t> bytes =
+      write_geometry_section(encode_geometry(sheet.positions, {sheet.face_offsets, sheet.face_vertices}, {}));
+  const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/geometry/golden_folded_sheet_12.bin";
+  if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN")) {
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<std::uint8_t> golden{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
+  EXPECT_EQ(bytes, golden) << "the geometry bitstream changed: add a revision or keep decoding the old one";
 }
 
 // --- the section header and damaged streams ------------------------------------------------------
