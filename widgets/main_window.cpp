@@ -43,11 +43,18 @@ QString count(std::size_t n) { return QLocale(QLocale::English).toString(qulongl
 }  // namespace
 
 QString inspector_view_name(InspectorView view) {
-  return view == InspectorView::traversal ? QStringLiteral("traversal") : QStringLiteral("mesh");
+  switch (view) {
+    case InspectorView::mesh: return QStringLiteral("mesh");
+    case InspectorView::traversal: return QStringLiteral("traversal");
+    case InspectorView::reorder: return QStringLiteral("reorder");
+    case InspectorView::compression: return QStringLiteral("compression");
+  }
+  return QStringLiteral("mesh");
 }
 
 std::optional<InspectorView> inspector_view_from_name(const QString& name) {
-  for (const InspectorView view : {InspectorView::mesh, InspectorView::traversal})
+  for (const InspectorView view : {InspectorView::mesh, InspectorView::traversal, InspectorView::reorder,
+                                   InspectorView::compression})
     if (name == inspector_view_name(view)) return view;
   return std::nullopt;
 }
@@ -76,6 +83,7 @@ MainWindow::MainWindow(QWidget* parent)
   traversal_dock_->hide();
   resizeDocks({stats_dock_, traversal_dock_}, {330, 420}, Qt::Horizontal);
   setAcceptDrops(true);
+  createInspectorDocks();
   createActions();
 
   connect(loader_, &MeshLoader::started, this, &MainWindow::onStarted);
@@ -122,6 +130,8 @@ void MainWindow::createActions() {
   reload_action_->setShortcut(QKeySequence::Refresh);
   reload_action_->setEnabled(false);
   file->addSeparator();
+  QMenu* inspector_view_menu = new QMenu(this);  // filled below, after the View menu's own entries
+  createInspectorActions(file, inspector_view_menu);
   QAction* screenshot = file->addAction(tr("Save &Screenshot..."), this, &MainWindow::chooseScreenshotFile);
   screenshot->setShortcut(Qt::Key_F12);
   file->addSeparator();
@@ -174,7 +184,9 @@ void MainWindow::createActions() {
     InspectorView view;
     int key;
   } kViews[] = {{QT_TR_NOOP("&Mesh View"), InspectorView::mesh, int(Qt::CTRL) | int(Qt::Key_1)},
-                {QT_TR_NOOP("&Traversal View"), InspectorView::traversal, int(Qt::CTRL) | int(Qt::Key_2)}};
+                {QT_TR_NOOP("&Traversal View"), InspectorView::traversal, int(Qt::CTRL) | int(Qt::Key_2)},
+                {QT_TR_NOOP("Re&order View"), InspectorView::reorder, int(Qt::CTRL) | int(Qt::Key_4)},
+                {QT_TR_NOOP("&Compression View"), InspectorView::compression, int(Qt::CTRL) | int(Qt::Key_5)}};
   for (const auto& entry : kViews) {
     QAction* action = view->addAction(tr(entry.text));
     action->setCheckable(true);
@@ -184,6 +196,8 @@ void MainWindow::createActions() {
     view_group_->addAction(action);
     connect(action, &QAction::triggered, this, [this, v = entry.view] { setView(v); });
   }
+
+  view->addActions(inspector_view_menu->actions());
 
   traversal_menu_ = menuBar()->addMenu(tr("&Traversal"));
   traversal_menu_->addActions(traversal_panel_->shortcutActions());
@@ -227,6 +241,7 @@ void MainWindow::showMesh(std::shared_ptr<const IndexedMesh> mesh, const QString
   showEdgesFor(*mesh);
   statistics_->start(mesh);
   view_->setMesh(mesh);
+  history_.clear();
   meshChanged(std::move(mesh), name, nullptr);
   current_file_.clear();
   shown_name_ = name;
@@ -258,6 +273,7 @@ void MainWindow::meshChanged(std::shared_ptr<const IndexedMesh> mesh, const QStr
   shown_mesh_name_ = name;
   // The traversal runs when it is looked at: now, or when the view is switched to.
   if (view_mode_ == InspectorView::traversal) traversal_->setMesh(shown_mesh_, shown_mesh_name_, shown_coded_);
+  showInspectorDocks();
 }
 
 void MainWindow::setView(InspectorView view) {
@@ -293,6 +309,7 @@ void MainWindow::setView(InspectorView view) {
   }
   for (QAction* action : colouring_group_->actions())
     if (action->data().toInt() == int(mesh_colouring_)) action->setChecked(!traversal);
+  showInspectorDocks();
 }
 
 void MainWindow::onTraversalReady() {
@@ -414,6 +431,7 @@ void MainWindow::onLoaded(const LoadedModel& model) {
   showEdgesFor(*model.mesh);
   statistics_->start(model.mesh);
   view_->setMesh(model.mesh, model.geometry);
+  history_.clear();
   meshChanged(model.mesh, QFileInfo(model.path).fileName(), model.coded);
   current_file_ = model.path;
   shown_name_ = QFileInfo(model.path).fileName();

@@ -4,7 +4,9 @@
 // drag and drop, recent files, reload, F12 screenshots). Two views share the 3D view: the
 // mesh view (colourings, statistics) and the traversal view (issue #7: a coder's traversal
 // step by step, its controls, symbols and bits in a dock). It lives in widgets/ rather than
-// app/gui so the GUI tests can drive it; app/gui only parses the command line.
+// app/gui so the GUI tests can drive it; app/gui only parses the command line. The reorder
+// and compression views (their docks, Export, Undo/Redo, the settings) are set up in
+// main_window_inspector.cpp.
 
 #include <QMainWindow>
 #include <QPointer>
@@ -15,6 +17,8 @@
 
 #include "core/mesh/mesh.h"
 #include "widgets/face_colouring.h"
+#include "widgets/mesh_export.h"
+#include "widgets/mesh_history.h"
 #include "widgets/mesh_loader.h"
 
 class QAction;
@@ -25,15 +29,18 @@ class QProgressDialog;
 
 namespace ps::gui {
 
+class BackgroundTask;
+class CompressionPanel;
 class MeshView;
+class ReorderPanel;
 class StatisticsJob;
 class StatsPanel;
 class TraversalController;
 class TraversalPanel;
 class TraversalScene;
 
-enum class InspectorView : std::uint8_t { mesh, traversal };
-// "mesh", "traversal"
+enum class InspectorView : std::uint8_t { mesh, traversal, reorder, compression };
+// "mesh", "traversal", "reorder", "compression"
 QString inspector_view_name(InspectorView view);
 std::optional<InspectorView> inspector_view_from_name(const QString& name);
 
@@ -70,6 +77,26 @@ class MainWindow : public QMainWindow {
   TraversalPanel* traversalPanel() const { return traversal_panel_; }
   TraversalScene* traversalScene() const { return scene_.get(); }
 
+  // --- the reorder and compression views (main_window_inspector.cpp) ------------------
+  ReorderPanel* reorderPanel() const { return reorder_panel_; }
+  CompressionPanel* compressionPanel() const { return compression_panel_; }
+  // The mesh the views show now (after Apply, Undo, Redo: the reordered one).
+  std::shared_ptr<const IndexedMesh> shownMesh() const { return shown_mesh_; }
+  // Shows `mesh` in place of the shown one (same name, same file), remembering the shown one
+  // for Undo.
+  void applyMesh(std::shared_ptr<const IndexedMesh> mesh, const QString& what);
+  bool canUndo() const { return history_.canUndo(); }
+  bool canRedo() const { return history_.canRedo(); }
+  void undo();
+  void redo();
+  // Writes the shown mesh on a worker thread; exported or exportFailed follow. .psc files use
+  // the compression view's precision and the degree coder.
+  void exportTo(const QString& path, ExportFormat format);
+  bool isExporting() const;
+  // Window geometry, dock state, view, colouring, reorder method, compression precision.
+  void saveSettings() const;
+  void restoreSettings();
+
   // The file dialog's filter and the extensions drag and drop accepts.
   static QStringList meshFileExtensions();
 
@@ -81,10 +108,13 @@ class MainWindow : public QMainWindow {
   // The traversal view shows a new run (at position 0), or says why there is none.
   void traversalShown();
   void traversalFailed(const QString& message);
+  void exported(const QString& path, const QStringList& warnings);
+  void exportFailed(const QString& message);
 
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void createActions();
@@ -104,6 +134,13 @@ class MainWindow : public QMainWindow {
   void onTraversalReady();
   void onTraversalFailed(const QString& message);
   void showTraversalPosition();
+  // main_window_inspector.cpp
+  void createInspectorDocks();
+  void createInspectorActions(QMenu* file, QMenu* view);
+  void showInspectorDocks();
+  void replaceShownMesh(std::shared_ptr<const IndexedMesh> mesh, const QString& message);
+  void updateUndoActions();
+  void chooseExportFile();
 
   MeshView* view_;
   StatsPanel* stats_;
@@ -135,6 +172,17 @@ class MainWindow : public QMainWindow {
   FaceColouring mesh_colouring_ = FaceColouring::degree;  // restored when leaving the traversal view
   bool mesh_borders_ = true;
   bool render_pending_ = false;
+
+  // The reorder and compression views, Undo/Redo and Export.
+  ReorderPanel* reorder_panel_ = nullptr;
+  QDockWidget* reorder_dock_ = nullptr;
+  CompressionPanel* compression_panel_ = nullptr;
+  QDockWidget* compression_dock_ = nullptr;
+  MeshHistory history_;
+  QAction* undo_action_ = nullptr;
+  QAction* redo_action_ = nullptr;
+  QAction* export_action_ = nullptr;
+  BackgroundTask* export_task_ = nullptr;
 };
 
 }  // namespace ps::gui

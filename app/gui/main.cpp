@@ -1,9 +1,12 @@
-// polystream-gui [FILE] [--view mesh|traversal] [--coder C] [--focus F] [--direction D]
-//                [--step K] [--colouring degree|order|uniform] [--screenshot OUT.png] [--size WxH]
+// polystream-gui [FILE] [--view mesh|traversal|reorder|compression] [--coder C] [--focus F]
+//                [--direction D] [--step K] [--method M] [--bits B | --lossless]
+//                [--colouring degree|order|uniform] [--screenshot OUT.png] [--size WxH]
 //
 // Opens FILE (by default a teaching mesh shipped in resources/meshes) in the main window, in
 // the mesh view or the traversal view (coder C, the degree coder's focus strategy F, encoding
-// or decoding, K steps applied). With --screenshot it renders that state at --size (default
+// or decoding, K steps applied), the reorder view (method M previewed) or the compression view
+// (every coder at B bits). Interactively, what --view and --colouring do not say comes from the
+// last session's settings. With --screenshot it renders that state at --size (default
 // 1280x800) into OUT.png and exits: 0 when the image was written, 1 with a message on stderr
 // when the file cannot be read, the coder fails, K is beyond the trace or the image cannot be
 // written. That batch mode is how the GUI is tested without a person.
@@ -18,7 +21,10 @@
 #include <cstdio>
 #include <optional>
 
+#include "core/reorder/reorder.h"
+#include "widgets/compression_panel.h"
 #include "widgets/main_window.h"
+#include "widgets/reorder_panel.h"
 #include "widgets/traversal_controller.h"
 
 namespace {
@@ -75,8 +81,15 @@ int main(int argc, char** argv) {
   const QCommandLineOption colouring_option(QStringLiteral("colouring"),
                                             QStringLiteral("Face colouring: degree (default), order or uniform."),
                                             QStringLiteral("NAME"), QStringLiteral("degree"));
-  const QCommandLineOption view_option(QStringLiteral("view"), QStringLiteral("View: mesh (default) or traversal."),
+  const QCommandLineOption view_option(QStringLiteral("view"),
+                                       QStringLiteral("View: mesh (default), traversal, reorder or compression."),
                                        QStringLiteral("V"), QStringLiteral("mesh"));
+  const QCommandLineOption method_option(QStringLiteral("method"),
+                                         QStringLiteral("Reorder view: the method previewed (as `polystream reorder --method`)."),
+                                         QStringLiteral("M"));
+  const QCommandLineOption bits_option(QStringLiteral("bits"), QStringLiteral("Compression view: quantization bits, 8..24."),
+                                       QStringLiteral("B"));
+  const QCommandLineOption lossless_option(QStringLiteral("lossless"), QStringLiteral("Compression view: lossless positions."));
   const QCommandLineOption coder_option(
       QStringLiteral("coder"),
       QStringLiteral("Traversal coder: degree (default), facefixer, facefixer-reverse, facefixer-grids, edgebreaker."),
@@ -90,7 +103,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption step_option(QStringLiteral("step"), QStringLiteral("Traversal steps applied (default 0)."),
                                        QStringLiteral("K"), QStringLiteral("0"));
   for (const QCommandLineOption* option : {&screenshot_option, &size_option, &colouring_option, &view_option, &coder_option,
-                                           &focus_option, &direction_option, &step_option})
+                                           &focus_option, &direction_option, &step_option, &method_option, &bits_option,
+                                           &lossless_option})
     parser.addOption(*option);
   parser.process(app);
 
@@ -102,8 +116,28 @@ int main(int argc, char** argv) {
   }
   const std::optional<ps::gui::InspectorView> view = ps::gui::inspector_view_from_name(parser.value(view_option));
   if (!view) {
-    fail(QStringLiteral("--view: expected mesh or traversal, got \"%1\"").arg(parser.value(view_option)));
+    fail(QStringLiteral("--view: expected mesh, traversal, reorder or compression, got \"%1\"").arg(parser.value(view_option)));
     return 1;
+  }
+  std::optional<ps::ReorderMethod> method;
+  if (parser.isSet(method_option)) {
+    method = ps::reorder_method_from_name(parser.value(method_option).toStdString());
+    if (!method) {
+      QStringList names;
+      for (const ps::ReorderMethod m : ps::all_reorder_methods()) names << QString::fromLatin1(ps::reorder_method_name(m).data());
+      fail(QStringLiteral("--method: expected one of %1, got \"%2\"").arg(names.join(QStringLiteral(", ")), parser.value(method_option)));
+      return 1;
+    }
+  }
+  std::optional<unsigned> bits;
+  if (parser.isSet(bits_option)) {
+    bool bits_ok = false;
+    const unsigned value = parser.value(bits_option).toUInt(&bits_ok);
+    if (!bits_ok || value < ps::Quantization::kMinBits || value > ps::Quantization::kMaxBits) {
+      fail(QStringLiteral("--bits: expected 8 to 24, got \"%1\"").arg(parser.value(bits_option)));
+      return 1;
+    }
+    bits = value;
   }
   ps::gui::TraversalSettings settings;
   const std::optional<ps::ConnectivityCoder> coder =
@@ -149,9 +183,18 @@ int main(int argc, char** argv) {
 
   ps::gui::MainWindow window;
   window.resize(*size);
-  window.setColouring(*colouring);
+  // A screenshot is of the state the command line names, whatever the last session left.
+  if (screenshot.isEmpty()) window.restoreSettings();
+  if (!screenshot.isEmpty() || parser.isSet(colouring_option)) window.setColouring(*colouring);
   window.traversal()->setSettings(settings);
-  window.setView(*view);
+  if (method) {
+    ps::ReorderOptions reorder = window.reorderPanel()->options();
+    reorder.method = *method;
+    window.reorderPanel()->setOptions(reorder);
+  }
+  if (bits || parser.isSet(lossless_option))
+    window.compressionPanel()->setPrecision(bits.value_or(window.compressionPanel()->bits()), parser.isSet(lossless_option));
+  if (!screenshot.isEmpty() || parser.isSet(view_option)) window.setView(*view);
   bool stepped = false;
   // The requested step once the first run is there (interactive too).
   QObject::connect(&window, &ps::gui::MainWindow::traversalShown, &app, [&] {
@@ -192,6 +235,18 @@ int main(int argc, char** argv) {
       if (step <= window.traversal()->stepCount()) save();
     });
     QObject::connect(&window, &ps::gui::MainWindow::traversalFailed, &app, [](const QString& message) {
+      fail(message);
+      QApplication::exit(1);
+    });
+  } else if (*view == ps::gui::InspectorView::reorder) {
+    QObject::connect(window.reorderPanel(), &ps::gui::ReorderPanel::previewReady, &app, save);
+    QObject::connect(window.reorderPanel(), &ps::gui::ReorderPanel::previewFailed, &app, [](const QString& message) {
+      fail(message);
+      QApplication::exit(1);
+    });
+  } else if (*view == ps::gui::InspectorView::compression) {
+    QObject::connect(window.compressionPanel(), &ps::gui::CompressionPanel::resultsShown, &app, save);
+    QObject::connect(window.compressionPanel(), &ps::gui::CompressionPanel::runFailed, &app, [](const QString& message) {
       fail(message);
       QApplication::exit(1);
     });
