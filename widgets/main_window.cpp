@@ -280,6 +280,7 @@ void MainWindow::setView(InspectorView view) {
   for (QAction* action : view_group_->actions())
     if (action->data().toInt() == int(view)) action->setChecked(true);
   if (view == view_mode_) return;
+  const InspectorView previous = view_mode_;
   view_mode_ = view;
   const bool traversal = view == InspectorView::traversal;
   for (QAction* action : traversal_panel_->shortcutActions()) action->setEnabled(traversal);
@@ -298,6 +299,10 @@ void MainWindow::setView(InspectorView view) {
       showTraversalPosition();
     }
   } else {
+    if (previous != InspectorView::traversal) {  // between mesh-coloured views: nothing to restore
+      mesh_colouring_ = view_->colouring();
+      mesh_borders_ = view_->bordersVisible();
+    }
     traversal_->setPlaying(false);
     scene_->setVisible(false);
     traversal_dock_->hide();

@@ -22,6 +22,7 @@
 #include <cfloat>
 #include <cmath>
 #include <memory>
+#include <numeric>
 
 #include "core/analysis/analysis.h"
 #include "core/common/input.h"
@@ -80,7 +81,6 @@ std::shared_ptr<ps::IndexedMesh> grid(int n) {
   auto mesh = std::make_shared<ps::IndexedMesh>();
   for (int y = 0; y <= n; ++y)
     for (int x = 0; x <= n; ++x) mesh->positions.push_back({double(x), double(y), 0.0});
-  mesh->face_offsets.push_back(0);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       const auto v = std::uint32_t(y * (n + 1) + x);
@@ -263,7 +263,11 @@ class ReorderViewTest : public QObject {
     QVERIFY(exported.wait(30000));
     QVERIFY(failed.isEmpty());
     QCOMPARE(exported.front().front().toString(), path);
-    QVERIFY(exported.front().at(1).toStringList().isEmpty());  // the teaching mesh loses nothing
+    const QStringList warnings = exported.front().at(1).toStringList();
+    if (export_format == ps::gui::ExportFormat::smb)  // float32 positions: thirds are rounded
+      QVERIFY2(warnings.size() == 1 && warnings.front().contains(QStringLiteral("round")), qPrintable(warnings.join(';')));
+    else
+      QVERIFY2(warnings.isEmpty(), qPrintable(warnings.join(';')));  // the teaching mesh loses nothing
     QVERIFY(window.statusBar()->currentMessage().startsWith(QStringLiteral("Exported ")));
 
     const std::string file = path.toStdString();
@@ -284,9 +288,14 @@ class ReorderViewTest : public QObject {
       }
       case ps::gui::ExportFormat::sma:
       case ps::gui::ExportFormat::smb: {
-        // A compact stream of a mesh whose vertices are already in first-use order: the same
-        // numbering.
-        const ps::MeshComparison same = ps::compare_meshes(*shown, ps::load_stream_mesh(file));
+        // A compact pre-order stream in the shown face order: the same faces in the same order,
+        // the vertices renumbered by first use.
+        std::vector<std::uint32_t> faces(shown->face_count());
+        std::iota(faces.begin(), faces.end(), 0u);
+        const ps::IndexedMesh compact = ps::apply_order(*shown, ps::order_from_faces(*shown, faces));
+        ps::CompareOptions options;
+        if (export_format == ps::gui::ExportFormat::smb) options.tolerance = 1e-6;  // float32, |x| <= 2
+        const ps::MeshComparison same = ps::compare_meshes(compact, ps::load_stream_mesh(file), options);
         QVERIFY2(same.equal, same.first_difference.c_str());
         break;
       }
@@ -360,7 +369,7 @@ class ReorderViewTest : public QObject {
     QCOMPARE(panel.messageLabel()->text(), QStringLiteral("Cancelled."));
     QVERIFY(ready.isEmpty());
     panel.setMethod(ps::ReorderMethod::hilbert);
-    QVERIFY(ready.wait(60000));
+    QVERIFY2(ready.wait(60000), qPrintable(panel.messageLabel()->text() + QString::number(panel.isBusy())));
     QVERIFY(panel.result() != nullptr && panel.result()->options.method == ps::ReorderMethod::hilbert);
     // The diagrams are there: the current and the new one, and they differ.
     QVERIFY(!panel.currentDiagram()->pixmap(Qt::ReturnByValue).isNull());
