@@ -58,10 +58,12 @@ CompressionPanel::CompressionPanel(QWidget* parent) : QWidget(parent), task_(new
 
   table_ = new QTableWidget(0, kColumns, this);
   table_->setHorizontalHeaderLabels({tr("Coder"), tr("Conn. bpv"), tr("Geom. bpv"), tr("Bytes"), tr("Splits"),
-                                     tr("Merges"), tr("Encode ms"), tr("Decode ms"), tr("Round trip")});
+                                     tr("Merges"), tr("Enc. ms"), tr("Dec. ms"), tr("Round trip")});
   table_->horizontalHeaderItem(kConnectivity)->setToolTip(tr("Connectivity bits per vertex (the whole stream)"));
   table_->horizontalHeaderItem(kGeometry)->setToolTip(tr("Geometry bits per vertex"));
   table_->horizontalHeaderItem(kTotal)->setToolTip(tr("The whole compressed file"));
+  table_->horizontalHeaderItem(kEncode)->setToolTip(tr("encode_mesh + write_coded_mesh, milliseconds"));
+  table_->horizontalHeaderItem(kDecode)->setToolTip(tr("read_coded_mesh + decode_mesh, milliseconds"));
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -193,7 +195,7 @@ void CompressionPanel::showResults() {
     };
     for (int c = 0; c < kColumns; ++c) {
       auto* item = new QTableWidgetItem(texts[c]);
-      if (c != kCoder) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      if (c != kCoder) item->setTextAlignment((c == kRoundTrip ? Qt::AlignHCenter : Qt::AlignRight) | Qt::AlignVCenter);
       table_->setItem(int(r), c, item);
     }
     QTableWidgetItem* check = table_->item(int(r), kRoundTrip);

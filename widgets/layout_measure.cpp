@@ -33,7 +33,7 @@ std::vector<MetricRow> metric_rows(const LayoutQuality& q) {
     return MetricRow{QString::fromLatin1(name), double(value), QString::number(qulonglong(value)), true};
   };
   auto real = [](const char* name, double value, int decimals) {
-    return MetricRow{QString::fromLatin1(name), value, QString::number(value, 'f', decimals), true};
+    return MetricRow{QString::fromLatin1(name), value, QString::number(value, 'f', decimals), true, decimals};
   };
   return {
       MetricRow{QStringLiteral("compact"), m.compact ? 1.0 : 0.0, m.compact ? QStringLiteral("yes") : QStringLiteral("no"),

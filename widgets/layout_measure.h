@@ -37,6 +37,7 @@ struct MetricRow {
   double value = 0;
   QString text;
   bool lower_is_better = true;
+  int decimals = 0;
 };
 std::vector<MetricRow> metric_rows(const LayoutQuality& quality);
 

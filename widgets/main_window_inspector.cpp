@@ -12,6 +12,8 @@
 #include <QSettings>
 #include <QStatusBar>
 
+#include <algorithm>
+
 #include "widgets/background_task.h"
 #include "widgets/compression_panel.h"
 #include "widgets/main_window.h"
@@ -97,6 +99,11 @@ void MainWindow::showInspectorDocks() {
     reorder_panel_->setMesh(shown_mesh_);
   }
   if (compression) {
+    // The table is what this view is about: give it its width the first time.
+    if (!compression_dock_->property("sized").toBool()) {
+      compression_dock_->setProperty("sized", true);
+      resizeDocks({compression_dock_}, {std::max(compression_dock_->width(), 800)}, Qt::Horizontal);
+    }
     compression_dock_->raise();
     compression_panel_->setMesh(shown_mesh_, shown_mesh_name_);
   }

@@ -1,7 +1,6 @@
 #include "widgets/reorder_panel.h"
 
 #include <QComboBox>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -20,7 +19,7 @@ namespace {
 
 // The diagrams are computed at this size and shown scaled to the panel.
 const QSize kDiagramSize(360, 360);
-constexpr int kShownDiagram = 200;
+constexpr int kShownDiagram = 180;
 constexpr std::size_t kCachedMeshes = 6;
 const char* const kMethodKey = "reorder/method";
 
@@ -37,7 +36,7 @@ QString change_text(const MetricRow& before, const MetricRow& after) {
   QString text = (delta > 0 ? QStringLiteral("+") : QString()) +
                  (after.value == std::floor(after.value) && before.value == std::floor(before.value)
                       ? QString::number(qlonglong(delta))
-                      : QString::number(delta, 'f', 3));
+                      : QString::number(delta, 'f', after.decimals));
   if (before.value != 0) text += QStringLiteral(" (%1%)").arg(100.0 * delta / before.value, 0, 'f', 0);
   return text;
 }
@@ -93,17 +92,17 @@ QString reorder_method_description(ReorderMethod method) {
 
 ReorderPanel::ReorderPanel(QWidget* parent) : QWidget(parent), task_(new BackgroundTask(this)) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout;
+  auto* form = new QVBoxLayout;
+  form->setSpacing(4);
   method_ = new QComboBox(this);
   for (const ReorderMethod method : all_reorder_methods())
     method_->addItem(QStringLiteral("%1  (%2)").arg(reorder_method_title(method),
                                                      QString::fromLatin1(reorder_method_name(method).data())),
                      int(method));
-  form->addRow(tr("Method"), method_);
+  form->addWidget(method_);
   description_ = new QLabel(this);
   description_->setWordWrap(true);
-  form->addRow(description_);
-  parameters_ = form;
+  form->addWidget(description_);
   buildParameters(form);
   layout->addLayout(form);
 
@@ -148,7 +147,7 @@ ReorderPanel::ReorderPanel(QWidget* parent) : QWidget(parent), task_(new Backgro
   table_->setSelectionMode(QAbstractItemView::NoSelection);
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   for (int c = 1; c < 4; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
-  table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 4);
+  table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 2);
   layout->addWidget(table_, 1);
   message_ = new QLabel(this);
   message_->setWordWrap(true);
@@ -191,7 +190,7 @@ ReorderPanel::ReorderPanel(QWidget* parent) : QWidget(parent), task_(new Backgro
 
 ReorderPanel::~ReorderPanel() = default;
 
-void ReorderPanel::buildParameters(QFormLayout* form) {
+void ReorderPanel::buildParameters(QVBoxLayout* form) {
   auto combo = [this](std::initializer_list<const char*> items) {
     auto* box = new QComboBox(this);
     for (const char* item : items) box->addItem(QString::fromLatin1(item));
@@ -222,15 +221,25 @@ void ReorderPanel::buildParameters(QFormLayout* form) {
   direct_limit_ = spin(10, 100000000);
   coarse_size_ = spin(10, 10000000);
   smoothing_ = spin(0, 10000);
-  form->addRow(tr("Axis"), axis_);
-  form->addRow(tr("Vertices"), vertices_);
-  form->addRow(tr("Face key"), face_key_);
-  form->addRow(tr("Start"), seed_);
-  form->addRow(tr("Start face"), seed_face_);
-  form->addRow(tr("Random seed"), random_seed_);
-  form->addRow(tr("Direct solve up to"), direct_limit_);
-  form->addRow(tr("Coarsest level"), coarse_size_);
-  form->addRow(tr("Smoothing iterations"), smoothing_);
+  // One widget per row, so a hidden parameter leaves no gap (a QFormLayout keeps the spacing
+  // of hidden rows).
+  const std::pair<QString, QWidget*> rows[] = {
+      {tr("Axis"), axis_},           {tr("Vertices"), vertices_},
+      {tr("Face key"), face_key_},   {tr("Start"), seed_},
+      {tr("Start face"), seed_face_}, {tr("Random seed"), random_seed_},
+      {tr("Direct solve up to"), direct_limit_}, {tr("Coarsest level"), coarse_size_},
+      {tr("Smoothing iterations"), smoothing_}};
+  for (const auto& [label, field] : rows) {
+    auto* row = new QWidget(this);
+    auto* line = new QHBoxLayout(row);
+    line->setContentsMargins(0, 0, 0, 0);
+    auto* text = new QLabel(label, row);
+    text->setMinimumWidth(150);
+    line->addWidget(text);
+    line->addWidget(field, 1);
+    form->addWidget(row);
+    parameter_rows_.push_back(row);
+  }
   direct_limit_->setSuffix(tr(" vertices"));
   coarse_size_->setSuffix(tr(" vertices"));
 }
@@ -275,10 +284,7 @@ void ReorderPanel::showParameters() {
       {coarse_size_, m == ReorderMethod::spectral},
       {smoothing_, m == ReorderMethod::spectral},
   };
-  for (const auto& [field, visible] : rows) {
-    field->setVisible(visible);
-    if (QWidget* label = parameters_->labelForField(field)) label->setVisible(visible);
-  }
+  for (std::size_t i = 0; i < std::size(rows); ++i) parameter_rows_[i]->setVisible(rows[i].second);
   updating_ = false;
 }
 

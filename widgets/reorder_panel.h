@@ -21,7 +21,7 @@
 #include "widgets/layout_measure.h"
 
 class QComboBox;
-class QFormLayout;
+class QVBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -84,7 +84,7 @@ class ReorderPanel : public QWidget {
   void applyRequested(std::shared_ptr<const ps::IndexedMesh> mesh, const QString& method);
 
  private:
-  void buildParameters(QFormLayout* form);
+  void buildParameters(QVBoxLayout* form);
   void readParameters();
   void showParameters();
   void showPreview();
@@ -102,7 +102,7 @@ class ReorderPanel : public QWidget {
 
   QComboBox* method_;
   QLabel* description_;
-  QFormLayout* parameters_;
+  std::vector<QWidget*> parameter_rows_;  // in the order showParameters lists them
   QComboBox* axis_;
   QComboBox* vertices_;
   QComboBox* face_key_;
