@@ -119,7 +119,7 @@ void MainWindow::updateUndoActions() {
 
 void MainWindow::replaceShownMesh(std::shared_ptr<const IndexedMesh> mesh, const QString& message) {
   // The file and its name stay: the mesh is the same up to order.
-  stats_->setMesh(*mesh, current_file_.isEmpty() ? shown_name_ : current_file_, tr("%1, %2").arg(shown_name_, message), {});
+  stats_->setMesh(*mesh, current_file_.isEmpty() ? shown_name_ : current_file_, tr("in memory, %1").arg(message), {});
   statistics_->start(mesh);
   view_->setMesh(mesh);  // in the colouring chosen: face order shows the new order
   meshChanged(mesh, shown_mesh_name_, nullptr);
