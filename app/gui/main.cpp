@@ -1,5 +1,5 @@
 // polystream-gui [FILE] [--view mesh|traversal|reorder|compression] [--coder C] [--focus F]
-//                [--direction D] [--step K] [--method M] [--bits B | --lossless]
+//                [--direction D] [--step K] [--method M [--apply]] [--bits B | --lossless]
 //                [--colouring degree|order|uniform] [--screenshot OUT.png] [--size WxH]
 //
 // Opens FILE (by default a teaching mesh shipped in resources/meshes) in the main window, in
@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
                                          QStringLiteral("M"));
   const QCommandLineOption bits_option(QStringLiteral("bits"), QStringLiteral("Compression view: quantization bits, 8..24."),
                                        QStringLiteral("B"));
+  const QCommandLineOption apply_option(QStringLiteral("apply"),
+                                        QStringLiteral("Reorder view: apply the previewed method (the 3D view then shows the new order)."));
   const QCommandLineOption lossless_option(QStringLiteral("lossless"), QStringLiteral("Compression view: lossless positions."));
   const QCommandLineOption coder_option(
       QStringLiteral("coder"),
@@ -104,7 +106,7 @@ int main(int argc, char** argv) {
                                        QStringLiteral("K"), QStringLiteral("0"));
   for (const QCommandLineOption* option : {&screenshot_option, &size_option, &colouring_option, &view_option, &coder_option,
                                            &focus_option, &direction_option, &step_option, &method_option, &bits_option,
-                                           &lossless_option})
+                                           &lossless_option, &apply_option})
     parser.addOption(*option);
   parser.process(app);
 
@@ -180,6 +182,7 @@ int main(int argc, char** argv) {
   }
   const QString file = positional.isEmpty() ? default_mesh(*view) : positional.front();
   const QString screenshot = parser.value(screenshot_option);
+  const bool apply = parser.isSet(apply_option);
 
   ps::gui::MainWindow window;
   window.resize(*size);
@@ -208,6 +211,10 @@ int main(int argc, char** argv) {
     window.traversal()->setPosition(std::size_t(step));
   });
   if (screenshot.isEmpty()) {
+    if (apply)  // once, on the first preview
+      QObject::connect(window.reorderPanel(), &ps::gui::ReorderPanel::previewReady, &app, [&, applied = false]() mutable {
+        if (!applied) applied = window.reorderPanel()->apply();
+      });
     window.show();
     if (!file.isEmpty()) window.openFile(file);
     return app.exec();
@@ -239,7 +246,16 @@ int main(int argc, char** argv) {
       QApplication::exit(1);
     });
   } else if (*view == ps::gui::InspectorView::reorder) {
-    QObject::connect(window.reorderPanel(), &ps::gui::ReorderPanel::previewReady, &app, save);
+    // With --apply the picture is of the mesh after Apply: the panel then previews the method
+    // again on the reordered mesh, and that second preview is the one shown.
+    QObject::connect(window.reorderPanel(), &ps::gui::ReorderPanel::previewReady, &app, [&, applied = false]() mutable {
+      if (apply && !applied) {
+        applied = true;
+        window.reorderPanel()->apply();
+        return;
+      }
+      save();
+    });
     QObject::connect(window.reorderPanel(), &ps::gui::ReorderPanel::previewFailed, &app, [](const QString& message) {
       fail(message);
       QApplication::exit(1);

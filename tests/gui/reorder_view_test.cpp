@@ -440,6 +440,13 @@ class ReorderViewTest : public QObject {
     QVERIFY2(gui.exitCode() == 0, gui.readAllStandardError().constData());
     const QImage image(out);
     QCOMPARE(image.size(), QSize(1100, 760));
+    // --apply: the picture after Apply (the second preview).
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY), {teaching("teaching-hole.obj"), QStringLiteral("--view"), QStringLiteral("reorder"),
+                                                       QStringLiteral("--method"), QStringLiteral("bfs"), QStringLiteral("--apply"),
+                                                       QStringLiteral("--screenshot"), out});
+    QVERIFY(gui.waitForFinished(60000));
+    QVERIFY2(gui.exitCode() == 0, gui.readAllStandardError().constData());
+    QCOMPARE(QImage(out).size(), QSize(1280, 800));
     gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY), {teaching("teaching-hole.obj"), QStringLiteral("--view"), QStringLiteral("reorder"),
                                                        QStringLiteral("--method"), QStringLiteral("zigzag"), QStringLiteral("--screenshot"), out});
     QVERIFY(gui.waitForFinished(60000));
