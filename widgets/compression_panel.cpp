@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include <exception>
+#include <mutex>
 
 #include "core/common/output.h"
 
@@ -26,6 +27,11 @@ const char* const kLosslessKey = "compression/lossless";
 enum Column { kCoder, kConnectivity, kGeometry, kTotal, kSplits, kMerges, kEncode, kDecode, kRoundTrip, kColumns };
 
 }  // namespace
+
+struct CompressionPanel::Partial {
+  std::mutex mutex;
+  std::vector<CoderResult> results;
+};
 
 CompressionPanel::CompressionPanel(QWidget* parent) : QWidget(parent), task_(new BackgroundTask(this)) {
   auto* layout = new QVBoxLayout(this);
@@ -97,8 +103,10 @@ CompressionPanel::CompressionPanel(QWidget* parent) : QWidget(parent), task_(new
   connect(task_, &BackgroundTask::progressChanged, this, [this](double fraction, const QString& text) {
     progress_->setValue(int(std::max(0.0, fraction) * 1000));
     progress_->setFormat(text);
+    showPartial();
   });
   auto stopped = [this] {
+    partial_.reset();  // rows already shown stay: those coders did finish
     cancel_->setEnabled(false);
     progress_->hide();
   };
@@ -153,23 +161,31 @@ void CompressionPanel::run() {
   results_.clear();
   save_->setEnabled(false);
   message_->clear();
-  auto results = std::make_shared<std::vector<CoderResult>>();
+  table_->setRowCount(0);
+  auto partial = std::make_shared<Partial>();
+  partial_ = partial;
   const std::shared_ptr<const IndexedMesh> mesh = mesh_;
   const GeometryOptions geometry = geometryOptions();
   const std::string source = name_.toStdString();
   const Decoder decoder = decoder_;
   task_->start(
-      [results, mesh, geometry, source, decoder](TaskControl& control) {
+      [partial, mesh, geometry, source, decoder](TaskControl& control) {
         const std::vector<CoderSetup> setups = compression_coders();
         for (std::size_t i = 0; i < setups.size(); ++i) {
           control.check();
           control.report(double(i) / double(setups.size()),
                          tr("%1 of %2: %3").arg(i + 1).arg(setups.size()).arg(setups[i].name));
-          results->push_back(run_coder(*mesh, setups[i], geometry, source, decoder));
+          CoderResult result = run_coder(*mesh, setups[i], geometry, source, decoder);
+          const std::lock_guard<std::mutex> lock(partial->mutex);
+          partial->results.push_back(std::move(result));
         }
       },
-      [this, results] {
-        results_ = std::move(*results);
+      [this, partial] {
+        {
+          const std::lock_guard<std::mutex> lock(partial->mutex);
+          results_ = std::move(partial->results);
+        }
+        if (partial_ == partial) partial_.reset();
         showResults();
         emit resultsShown();
       });
@@ -177,11 +193,20 @@ void CompressionPanel::run() {
 
 void CompressionPanel::cancel() { task_->cancel(); }
 
-void CompressionPanel::showResults() {
-  table_->setRowCount(int(results_.size()));
-  QStringList failures;
-  for (std::size_t r = 0; r < results_.size(); ++r) {
-    const CoderResult& result = results_[r];
+void CompressionPanel::showPartial() {
+  if (!partial_) return;
+  std::vector<CoderResult> rows;
+  {
+    const std::lock_guard<std::mutex> lock(partial_->mutex);
+    if (partial_->results.size() > std::size_t(table_->rowCount())) rows = partial_->results;
+  }
+  if (!rows.empty()) showRows(rows);
+}
+
+void CompressionPanel::showRows(const std::vector<CoderResult>& rows) {
+  table_->setRowCount(int(rows.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const CoderResult& result = rows[r];
     const QString texts[kColumns] = {
         result.setup.name,
         QString::number(result.bpv_connectivity, 'f', 3),
@@ -200,11 +225,15 @@ void CompressionPanel::showResults() {
     }
     QTableWidgetItem* check = table_->item(int(r), kRoundTrip);
     check->setForeground(result.round_trip ? QColor(0, 130, 0) : QColor(180, 0, 30));
-    if (!result.round_trip) {
-      check->setToolTip(result.message);
-      failures << QStringLiteral("%1: %2").arg(result.setup.name, result.message);
-    }
+    if (!result.round_trip) check->setToolTip(result.message);
   }
+}
+
+void CompressionPanel::showResults() {
+  showRows(results_);
+  QStringList failures;
+  for (const CoderResult& result : results_)
+    if (!result.round_trip) failures << QStringLiteral("%1: %2").arg(result.setup.name, result.message);
   const QString precision = lossless() ? tr("lossless") : tr("%1 bits").arg(bits());
   if (failures.isEmpty()) {
     message_->setText(tr("%1: %2 vertices, every coder at %3; all round trips pass (decoded and compared up to order).")

@@ -45,7 +45,8 @@ class CompressionPanel : public QWidget {
   void run();
   void cancel();
   bool isBusy() const { return task_->isBusy(); }
-  // The finished measurements, one per compression_coders() entry (empty while running).
+  // The finished measurements, one per compression_coders() entry (empty while running; the
+  // table shows each coder's row as soon as it is done).
   const std::vector<CoderResult>& results() const { return results_; }
   // The test's hook: how the round trip decodes.
   void setDecoder(Decoder decoder) { decoder_ = std::move(decoder); }
@@ -66,12 +67,17 @@ class CompressionPanel : public QWidget {
   void runFailed(const QString& message);
 
  private:
+  // What the worker has finished so far, shared with the UI thread.
+  struct Partial;
   void showResults();
+  void showRows(const std::vector<CoderResult>& rows);
+  void showPartial();
   void showError(const QString& message);
 
   std::shared_ptr<const IndexedMesh> mesh_;
   QString name_;
   std::vector<CoderResult> results_;
+  std::shared_ptr<Partial> partial_;
   Decoder decoder_;
   BackgroundTask* task_;
   QSpinBox* bits_;

@@ -213,6 +213,23 @@ class CompressionViewTest : public QObject {
     QCOMPARE(panel.results().size(), ps::gui::compression_coders().size());
   }
 
+  // Each coder's row appears when it is done, before the others have run.
+  void rowsAppearAsCodersFinish() {
+    ps::gui::CompressionPanel panel;
+    panel.setDecoder([](const ps::CodedMesh& coded, const std::string& source) {
+      QThread::msleep(400);  // every coder takes at least this long: the run lasts > 3 s
+      return ps::decode_mesh(coded, source);
+    });
+    panel.setMesh(load(teaching("teaching-cube.obj")), QStringLiteral("cube"));
+    QTRY_VERIFY_WITH_TIMEOUT(panel.table()->rowCount() > 0, 30000);
+    QVERIFY(panel.isBusy());
+    QVERIFY(panel.table()->rowCount() < int(ps::gui::compression_coders().size()));
+    QCOMPARE(panel.table()->item(0, 0)->text(), QStringLiteral("degree (zero-or-one)"));
+    QVERIFY(panel.results().empty());  // results() is the finished run only
+    QVERIFY(wait_results(panel));
+    QCOMPARE(panel.table()->rowCount(), int(ps::gui::compression_coders().size()));
+  }
+
   void commandLineScreenshotWaitsForTheResults() {
     const QString out = temp_.filePath(QStringLiteral("compression.png"));
     QProcess gui;
