@@ -2,6 +2,8 @@
 //   encode IN OUT [--coder C] [--bits B | --lossless] [--convention polystream|draco]
 //          [--keep-order] [--json]                      compress into OUT (Polystream's .psc)
 //   decode IN OUT                                       decompress to any format by OUT's extension
+// --coder stream is the streaming coder (app/cli/stream_code.cpp, core/streamcode): input and
+// output are read and written incrementally, and decode recognises its files by their magic.
 //   trace IN [--coder C] [--json]                       the coder's traversal, one step per line
 // Positions are quantized to B bits (default 12) and predictively coded (core/geometry), or
 // lossless; connectivity and geometry bits are reported on their own.
@@ -14,6 +16,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/mesh_source.h"
+#include "app/cli/stream_code.h"
 #include "core/common/error.h"
 #include "core/common/input.h"
 #include "core/common/output.h"
@@ -41,6 +44,12 @@ QuantizationConvention convention_named(const std::string& name) {
 }
 
 int encode(const EncodeOptions& options) {
+  if (options.coder == "stream") {
+    if (options.lossless || options.keep_order || options.convention != "polystream")
+      throw Error("the streaming coder keeps the face order, quantizes with the polystream convention and has no "
+                  "--lossless mode");
+    return encode_streaming({options.input, options.output, options.bits, options.json});
+  }
   const SourceMesh source = load_any_mesh(options.input);
   print_warnings(source.warnings);
   ConnectivityOptions coding;
@@ -114,6 +123,7 @@ struct DecodeOptions {
 };
 
 int decode(const DecodeOptions& options) {
+  if (is_stream_coded_file(options.input)) return decode_streaming(options.input, options.output);
   const InputBytes input = InputBytes::open_file(options.input);
   const auto* data = reinterpret_cast<const std::uint8_t*>(input.bytes().data());
   const CodedMesh coded = read_coded_mesh({data, input.bytes().size()}, options.input);
@@ -173,7 +183,7 @@ void add_coding_commands(CLI::App& app, Action& action) {
   CLI::App* encode_command = app.add_subcommand("encode", "compress a mesh: connectivity and predicted positions");
   encode_command->add_option("IN", encode_options->input, "mesh file")->required();
   encode_command->add_option("OUT", encode_options->output, "compressed file (.psc)")->required();
-  encode_command->add_option("--coder", encode_options->coder, "degree, facefixer, facefixer-reverse, facefixer-grids, edgebreaker")
+  encode_command->add_option("--coder", encode_options->coder, "degree, facefixer, facefixer-reverse, facefixer-grids, edgebreaker, stream")
       ->capture_default_str();
   CLI::Option* bits = encode_command
                           ->add_option("--bits", encode_options->bits, "quantization bits over the longest side")

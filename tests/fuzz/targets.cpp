@@ -8,6 +8,7 @@
 #include "core/connectivity/connectivity.h"
 #include "core/io/io.h"
 #include "core/stream/stream.h"
+#include "core/streamcode/streamcode.h"
 
 namespace ps::fuzz {
 namespace {
@@ -82,6 +83,17 @@ void coded_mesh(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+// A streaming-coded file: decoded into the validator (the output must be a valid stream), or
+// a ps::Error.
+void stream_code(const std::uint8_t* data, std::size_t size) {
+  NullStreamSink sink;
+  StreamValidator validator(sink);
+  try {
+    decode_stream_code({data, size}, "fuzz", validator);
+  } catch (const Error&) {
+  }
+}
+
 }  // namespace
 
 const std::vector<NamedTarget>& all_targets() {
@@ -95,6 +107,7 @@ const std::vector<NamedTarget>& all_targets() {
       {"smb", stream_reader<StreamFormat::smb>},
       {"attributes", attribute_section},
       {"pscm", coded_mesh},
+      {"pss", stream_code},
   };
   return targets;
 }

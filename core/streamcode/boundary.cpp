@@ -1,0 +1,103 @@
+// The streaming coder's boundary (chapters-5-9 brief section 4.1; the update of section 4.2,
+// steps 4 and 5): matching face edges against open half-edges, and finalization.
+
+#include "core/streamcode/boundary.h"
+
+#include <algorithm>
+
+namespace ps::streamcode {
+namespace {
+
+// Removes one occurrence of `value` by moving the last element into its place (the same order
+// of operations on both sides keeps the lists identical).
+void remove_from(std::vector<std::uint32_t>& list, std::uint32_t value) {
+  const auto at = std::find(list.begin(), list.end(), value);
+  *at = list.back();
+  list.pop_back();
+}
+
+}  // namespace
+
+std::uint32_t Boundary::add_vertex(const Grid& position, std::uint64_t output) {
+  std::uint32_t slot;
+  if (free_vertices_.empty()) {
+    slot = static_cast<std::uint32_t>(vertices_.size());
+    vertices_.emplace_back();
+  } else {
+    slot = free_vertices_.back();
+    free_vertices_.pop_back();
+  }
+  Vertex& v = vertices_[slot];
+  v.position = position;
+  v.uses = 0;
+  v.output = output;
+  v.active_at = static_cast<std::uint32_t>(active_.size());
+  active_.push_back(slot);
+  peak_ = std::max(peak_, active_count());
+  return slot;
+}
+
+std::uint32_t Boundary::find_edge(std::uint32_t from, std::uint32_t to) const {
+  for (const std::uint32_t id : vertices_[to].incoming)
+    if (edges_[id].from == from) return id;
+  return kNone;
+}
+
+std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Grid& across) {
+  std::uint32_t id;
+  if (free_edges_.empty()) {
+    id = static_cast<std::uint32_t>(edges_.size());
+    edges_.emplace_back();
+  } else {
+    id = free_edges_.back();
+    free_edges_.pop_back();
+  }
+  edges_[id] = HalfEdge{from, to, across};
+  vertices_[from].outgoing.push_back(id);
+  vertices_[to].incoming.push_back(id);
+  return id;
+}
+
+void Boundary::free_edge(std::uint32_t id) {
+  const HalfEdge& e = edges_[id];
+  remove_from(vertices_[e.from].outgoing, id);
+  remove_from(vertices_[e.to].incoming, id);
+  free_edges_.push_back(id);
+}
+
+void Boundary::add_face(std::span<const std::uint32_t> corners) {
+  const std::size_t n = corners.size();
+  matched_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t a = corners[i], b = corners[(i + 1) % n];
+    const std::uint32_t id = find_edge(b, a);
+    if (id != kNone) {
+      free_edge(id);
+      matched_[i] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (matched_[i]) continue;
+    const std::uint32_t a = corners[i], b = corners[(i + 1) % n];
+    new_edge(a, b, vertices_[corners[(i + n - 1) % n]].position);
+  }
+  for (std::size_t i = 0; i < n; ++i) ++vertices_[corners[i]].uses;
+  for (int s = 0; s < kCacheSlots; ++s) cache_[s] = static_cast<std::size_t>(s) < n ? corners[s] : kNone;
+}
+
+void Boundary::finalize(std::uint32_t slot) {
+  Vertex& v = vertices_[slot];
+  while (!v.incoming.empty()) free_edge(v.incoming.back());
+  while (!v.outgoing.empty()) free_edge(v.outgoing.back());
+  const std::uint32_t at = v.active_at;
+  const std::uint32_t moved = active_.back();
+  active_[at] = moved;
+  vertices_[moved].active_at = at;
+  active_.pop_back();
+  v.active_at = kNone;
+  for (std::uint32_t& c : cache_)
+    if (c == slot) c = kNone;
+  free_vertices_.push_back(slot);
+}
+
+}  // namespace ps::streamcode

@@ -1,0 +1,81 @@
+#pragma once
+// The coder state both sides of the streaming coder keep (chapters-5-9 brief section 4.1, and
+// the update of 4.2 steps 4-5): active vertices with their grid positions, use counts and
+// open boundary half-edges, the indexable active set and the cache of the previous face's
+// corners. Encoder and decoder make the same calls in the same order, so every index and
+// candidate list is the same on both sides. Memory follows the number of active vertices and
+// open half-edges: records are pooled and reused, nothing is kept for finalized vertices.
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace ps::streamcode {
+
+inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+inline constexpr int kCacheSlots = 4;
+using Grid = std::array<std::int32_t, 3>;
+
+struct HalfEdge {
+  std::uint32_t from = kNone, to = kNone;
+  Grid across{};  // the vertex before `from` in the face that made the edge
+};
+
+struct Vertex {
+  Grid position{};
+  std::uint32_t uses = 0;
+  std::uint32_t active_at = kNone;  // position in the active set
+  std::uint64_t output = 0;         // index in the decoded stream
+  std::vector<std::uint32_t> incoming, outgoing;  // open half-edges ending / starting here
+};
+
+class Boundary {
+ public:
+  // A new active vertex (a pooled record); returns its slot.
+  std::uint32_t add_vertex(const Grid& position, std::uint64_t output);
+  Vertex& vertex(std::uint32_t slot) { return vertices_[slot]; }
+  const HalfEdge& edge(std::uint32_t id) const { return edges_[id]; }
+
+  std::uint32_t active_count() const { return static_cast<std::uint32_t>(active_.size()); }
+  std::uint32_t active_vertex(std::uint32_t index) const { return active_[index]; }
+  std::uint32_t peak_active() const { return peak_; }
+
+  // The open half-edge from -> to ending at `to`, or kNone (the first one in `to`'s list).
+  std::uint32_t find_edge(std::uint32_t from, std::uint32_t to) const;
+
+  // The face (slots, in coded order) joins the mesh: each edge a -> b that runs against an
+  // open half-edge b -> a closes it, every other edge becomes an open half-edge. All matches
+  // are found (and removed) before the new half-edges are added. Use counts grow; the cache
+  // becomes the face's first corners.
+  void add_face(std::span<const std::uint32_t> corners);
+  // Removes the vertex from the active set and frees its open half-edges.
+  void finalize(std::uint32_t slot);
+
+  // Cache slot s holds a vertex slot or kNone.
+  const std::array<std::uint32_t, kCacheSlots>& cache() const { return cache_; }
+  int cache_slot_of(std::uint32_t slot) const {
+    for (int s = 0; s < kCacheSlots; ++s)
+      if (cache_[s] == slot) return s;
+    return -1;
+  }
+  // Open half-edges at a vertex, both directions.
+  std::uint32_t open_edges(std::uint32_t slot) const {
+    return static_cast<std::uint32_t>(vertices_[slot].incoming.size() + vertices_[slot].outgoing.size());
+  }
+
+ private:
+  std::uint32_t new_edge(std::uint32_t from, std::uint32_t to, const Grid& across);
+  void free_edge(std::uint32_t id);
+
+  std::vector<Vertex> vertices_;
+  std::vector<std::uint32_t> free_vertices_;
+  std::vector<HalfEdge> edges_;
+  std::vector<std::uint32_t> free_edges_;
+  std::vector<std::uint32_t> active_;
+  std::array<std::uint32_t, kCacheSlots> cache_{kNone, kNone, kNone, kNone};
+  std::vector<std::uint8_t> matched_;  // scratch for add_face
+  std::uint32_t peak_ = 0;
+};
+
+}  // namespace ps::streamcode

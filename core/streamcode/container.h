@@ -1,0 +1,61 @@
+#pragma once
+// The streaming-coded file's container (layout in streamcode.h): a header with its CRC-32,
+// blocks of range-coded ops each with its length and CRC-32, and an end marker. Writing needs
+// no lengths in advance; reading checks each block before its ops are decoded, so damage
+// stops decoding at a block boundary with everything before it delivered.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/common/input.h"
+#include "core/stream/stream.h"
+
+namespace ps::streamcode {
+
+inline constexpr std::uint16_t kVersion = 1;
+inline constexpr std::uint32_t kMaxBlockOps = 1u << 20;
+
+struct FileHeader {
+  unsigned bits = 16;
+  BoundingBox box;
+  std::optional<std::uint64_t> vertices, faces;
+  std::uint32_t faces_per_block = 8192;
+  std::vector<std::string> comments;
+};
+
+std::vector<std::uint8_t> header_bytes(const FileHeader& header);
+// Appends a block (ops > 0) or the end marker to `out`.
+void append_block(std::vector<std::uint8_t>& out, std::uint32_t ops, std::span<const std::uint8_t> stream);
+void append_end(std::vector<std::uint8_t>& out, std::uint64_t vertices, std::uint64_t faces);
+
+struct Block {
+  std::uint32_t ops = 0;
+  std::span<const std::uint8_t> stream;
+  std::uint64_t offset = 0;         // of the block's first byte (its op count)
+  std::uint64_t stream_offset = 0;  // of the coded bytes
+};
+
+class BlockReader {
+ public:
+  // Reads and checks the header (ps::Error with byte offsets).
+  BlockReader(std::span<const std::uint8_t> bytes, std::string source);
+  const FileHeader& header() const { return header_; }
+  const std::string& source() const { return cursor_.name(); }
+  // The next block, checked (length, CRC-32); false after the end marker, which is checked too
+  // and must be the last bytes of the file.
+  bool next(Block& block);
+  std::uint64_t end_vertices() const { return end_vertices_; }
+  std::uint64_t end_faces() const { return end_faces_; }
+  std::uint64_t offset() const { return cursor_.offset(); }
+
+ private:
+  std::span<const std::uint8_t> bytes_;
+  BinaryCursor cursor_;
+  FileHeader header_;
+  std::uint64_t end_vertices_ = 0, end_faces_ = 0;
+};
+
+}  // namespace ps::streamcode

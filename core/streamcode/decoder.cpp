@@ -1,0 +1,238 @@
+// The streaming decoder (chapters-5-9 brief sections 4.2-4.4, the inverse of encoder.cpp):
+// block by block, each checked by its CRC-32 before its ops are decoded, it emits StreamSink
+// events (vertices just before their first face, finalizations right after the face), holding
+// only the active vertices. Input is hostile: every decoded symbol is checked against the
+// state (cache slots hold a vertex, candidate lists are not empty, positions stay on the grid,
+// counts agree) and a violation is a ps::Error at the block's byte offset.
+
+#include <algorithm>
+
+#include "core/common/error.h"
+#include "core/common/input.h"
+#include "core/geometry/geometry.h"
+#include "core/streamcode/container.h"
+#include "core/streamcode/models.h"
+#include "core/streamcode/streamcode.h"
+
+namespace ps {
+namespace {
+
+using namespace streamcode;
+using geometry::Rule;
+
+class Decoder {
+ public:
+  Decoder(BlockReader& reader, StreamSink& sink) : reader_(reader), sink_(sink) {
+    const FileHeader& header = reader.header();
+    grid_.bits = header.bits;
+    grid_.convention = QuantizationConvention::polystream;
+    grid_.min = header.box.min;
+    grid_.max = header.box.max;
+    for (int k = 0; k < 3; ++k) top_[k] = static_cast<std::int32_t>(grid_.top(k));
+  }
+
+  StreamDecodeResult run() {
+    const FileHeader& header = reader_.header();
+    StreamHeader out;
+    out.source = reader_.source();
+    out.vertex_count = header.vertices;
+    out.face_count = header.faces;
+    out.bounding_box = header.box;
+    out.comments = header.comments;
+    sink_.begin(out);
+    Block block;
+    while (reader_.next(block)) {
+      block_ = &block;
+      RangeDecoder decoder(block.stream);
+      decoder_ = &decoder;
+      for (std::uint32_t op = 0; op < block.ops; ++op) decode_op();
+      if (!decoder.consumed_exactly())
+        fail("damaged: the block's " + std::to_string(block.ops) + " ops do not use exactly its " +
+             std::to_string(block.stream.size()) + " coded bytes");
+      decoder_ = nullptr;
+    }
+    const auto mismatch = [&](const char* what, std::uint64_t declared, std::uint64_t decoded) {
+      throw Error(reader_.source(), Location::byte(reader_.offset()),
+                  std::string("damaged: ") + what + " is " + std::to_string(declared) + " but the stream held " +
+                      std::to_string(decoded));
+    };
+    if (reader_.end_vertices() != vertices_) mismatch("the end marker's vertex count", reader_.end_vertices(), vertices_);
+    if (reader_.end_faces() != faces_) mismatch("the end marker's face count", reader_.end_faces(), faces_);
+    if (header.vertices && *header.vertices != vertices_) mismatch("the header's vertex count", *header.vertices, vertices_);
+    if (header.faces && *header.faces != faces_) mismatch("the header's face count", *header.faces, faces_);
+    sink_.end();
+    return {vertices_, faces_, header.bits, header.box};
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw Error(reader_.source(), Location::byte(block_->offset), message);
+  }
+  [[noreturn]] void damaged(const std::string& what) const {
+    fail("damaged: " + what + " in the block at byte " + std::to_string(block_->offset));
+  }
+
+  void decode_op() {
+    const auto op = static_cast<Op>(models_.op_model().decode(*decoder_));
+    const Op previous = models_.previous_op;
+    models_.previous_op = op;
+    switch (op) {
+      case kLone: {
+        const Grid g = decode_position(models_.last_position, Rule::none);
+        sink_.vertex(dequantize(g));
+        const std::uint64_t index = vertices_++;
+        if (models_.lone_final.decode(*decoder_)) sink_.finalize(static_cast<StreamIndex>(index));
+        return;
+      }
+      case kFinalize: {
+        const std::uint32_t slot = decode_active();
+        const std::uint64_t output = boundary_.vertex(slot).output;
+        boundary_.finalize(slot);
+        sink_.finalize(static_cast<StreamIndex>(output));
+        return;
+      }
+      default:
+        decode_face(op, previous);
+    }
+  }
+
+  std::array<double, 3> dequantize(const Grid& g) const {
+    return {grid_.dequantize(static_cast<std::uint32_t>(g[0]), 0), grid_.dequantize(static_cast<std::uint32_t>(g[1]), 1),
+            grid_.dequantize(static_cast<std::uint32_t>(g[2]), 2)};
+  }
+
+  Grid decode_position(const Grid& prediction, Rule rule) {
+    const std::array<std::int64_t, 3> d = models_.correctors.decode(*decoder_, rule);
+    Grid g;
+    if (!apply_corrector(prediction, d, top_, g)) damaged("a position off the grid");
+    models_.last_position = g;
+    return g;
+  }
+
+  std::uint32_t decode_active() {
+    if (boundary_.active_count() == 0) damaged("an active-vertex index with no active vertex");
+    return boundary_.active_vertex(decoder_->decode_uniform(boundary_.active_count() - 1));
+  }
+
+  std::uint32_t decode_new(const Grid& prediction, Rule rule) {
+    const Grid g = decode_position(prediction, rule);
+    if (vertices_ >= 0xFFFFFFFFull) damaged("more vertices than a stream can number");
+    sink_.vertex(dequantize(g));
+    return boundary_.add_vertex(g, vertices_++);
+  }
+
+  std::uint32_t decode_old(Op op, std::size_t corner) {
+    const std::uint32_t s = models_.cache_model(op, corner).decode(*decoder_);
+    if (s == kCacheMiss) return decode_active();
+    const std::uint32_t slot = boundary_.cache()[s];
+    if (slot == kNone) damaged("an empty cache slot");
+    return slot;
+  }
+
+  std::uint32_t choose(const std::vector<std::uint32_t>& list) {
+    if (list.empty()) damaged("a boundary edge where there is none");
+    if (list.size() == 1) return list[0];
+    return list[decoder_->decode_uniform(static_cast<std::uint32_t>(list.size() - 1))];
+  }
+
+  void decode_face(Op op, Op previous) {
+    const std::uint32_t n = models_.degree_model().decode(*decoder_) + 3;
+    models_.previous_degree = degree_class(n);
+    named_.assign(n, kNone);
+    const auto position = [&](std::size_t j) { return boundary_.vertex(named_[j]).position; };
+    std::size_t first = 0;
+    if (op == kStart) {
+      int previous_flag = 2;
+      for (std::size_t j = 0; j < n; ++j) {
+        const bool old = models_.old_flag[corner_class(j)][previous_flag].decode(*decoder_);
+        previous_flag = old ? 1 : 0;
+        if (old) named_[j] = decode_old(kStart, j);
+        else named_[j] = j == 0 ? decode_new(models_.last_position, Rule::none) : decode_new(position(j - 1), Rule::delta);
+      }
+      first = n;
+    } else {
+      const std::uint32_t symbol = models_.edge[previous].decode(*decoder_);
+      std::uint32_t he;
+      if (symbol < kCacheSlots) {
+        const std::uint32_t s0 = boundary_.cache()[symbol];
+        if (s0 == kNone) damaged("an empty cache slot");
+        he = choose(boundary_.vertex(s0).incoming);
+      } else if (symbol < kEdgeMiss) {
+        const std::uint32_t s1 = boundary_.cache()[symbol - kCacheSlots];
+        if (s1 == kNone) damaged("an empty cache slot");
+        he = choose(boundary_.vertex(s1).outgoing);
+      } else {
+        he = choose(boundary_.vertex(decode_active()).incoming);
+      }
+      named_[0] = boundary_.edge(he).to;
+      named_[1] = boundary_.edge(he).from;
+      if (op == kAdd) {
+        const Grid across = boundary_.edge(he).across;
+        const Grid prediction = n == 3 ? parallelogram(position(0), position(1), across, top_)
+                                       : parallelogram(position(1), position(1), across, top_);
+        named_[2] = decode_new(prediction, Rule::across);
+      } else if (op == kJoin) {
+        named_[2] = decode_old(kJoin, 2);
+      } else {
+        named_[2] = boundary_.edge(choose(boundary_.vertex(named_[1]).incoming)).from;
+      }
+      first = 3;
+    }
+    for (std::size_t j = first; j < n; ++j) {
+      const std::uint32_t next = models_.next_model(op, j + 1 == n).decode(*decoder_);
+      if (next == kNew)
+        named_[j] = decode_new(parallelogram(position(j - 1), position(j - 3), position(j - 2), top_), Rule::within);
+      else if (next == kAlong)
+        named_[j] = boundary_.edge(choose(boundary_.vertex(named_[j - 1]).incoming)).from;
+      else
+        named_[j] = decode_old(op, j);
+    }
+    boundary_.add_face(named_);
+    output_.resize(n);
+    for (std::size_t j = 0; j < n; ++j) output_[j] = static_cast<StreamIndex>(boundary_.vertex(named_[j]).output);
+    sink_.face(output_);
+    ++faces_;
+    // Finalization flags, per distinct corner in cycle order.
+    distinct_.clear();
+    for (const std::uint32_t slot : named_)
+      if (std::find(distinct_.begin(), distinct_.end(), slot) == distinct_.end()) distinct_.push_back(slot);
+    for (const std::uint32_t slot : distinct_) {
+      if (!models_.final_model(boundary_.vertex(slot), boundary_.open_edges(slot)).decode(*decoder_)) continue;
+      const std::uint64_t output = boundary_.vertex(slot).output;
+      boundary_.finalize(slot);
+      sink_.finalize(static_cast<StreamIndex>(output));
+    }
+  }
+
+  BlockReader& reader_;
+  StreamSink& sink_;
+  Quantization grid_;
+  Tops top_{};
+  Models models_;
+  Boundary boundary_;
+  RangeDecoder* decoder_ = nullptr;
+  const Block* block_ = nullptr;
+  std::uint64_t vertices_ = 0, faces_ = 0;
+  std::vector<std::uint32_t> named_, distinct_;
+  std::vector<StreamIndex> output_;
+};
+
+}  // namespace
+
+bool is_stream_code(std::span<const std::uint8_t> bytes) {
+  return bytes.size() >= 4 && bytes[0] == 'P' && bytes[1] == 'S' && bytes[2] == 'S' && bytes[3] == 'C';
+}
+
+StreamDecodeResult decode_stream_code(std::span<const std::uint8_t> bytes, const std::string& source, StreamSink& sink) {
+  BlockReader reader(bytes, source);
+  Decoder decoder(reader, sink);
+  return decoder.run();
+}
+
+StreamDecodeResult decode_stream_code_file(const std::string& path, StreamSink& sink) {
+  const InputBytes input = InputBytes::open_file(path);
+  const auto* data = reinterpret_cast<const std::uint8_t*>(input.bytes().data());
+  return decode_stream_code({data, input.bytes().size()}, path, sink);
+}
+
+}  // namespace ps

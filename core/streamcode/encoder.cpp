@@ -1,0 +1,454 @@
+// The streaming encoder (chapters-5-9 brief section 4.2: per-face classification against the
+// stream boundary, START / ADD / JOIN / FILL with the cache and active indices, per-corner
+// finalization; section 4.3: predictions by case; section 4.4: the header box's integer grid).
+// A StreamSink: it codes each face as it arrives, holding only the active vertices and the
+// vertices read but not used yet, so its memory follows the stream's width.
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/common/output.h"
+#include "core/geometry/geometry.h"
+#include "core/stream/index_map.h"
+#include "core/streamcode/container.h"
+#include "core/streamcode/models.h"
+#include "core/streamcode/streamcode.h"
+
+namespace ps {
+namespace {
+
+using namespace streamcode;
+using geometry::Rule;
+
+// Where the encoder's bytes go.
+class Output {
+ public:
+  virtual ~Output() = default;
+  virtual void write(const std::vector<std::uint8_t>& bytes) = 0;
+  virtual void commit() = 0;
+};
+
+class FileOutput final : public Output {
+ public:
+  explicit FileOutput(const std::string& path) : file_(path) {}
+  void write(const std::vector<std::uint8_t>& bytes) override { file_.write(bytes.data(), bytes.size()); }
+  void commit() override { file_.commit(); }
+
+ private:
+  AtomicOutputFile file_;
+};
+
+class BufferOutput final : public Output {
+ public:
+  explicit BufferOutput(std::vector<std::uint8_t>& buffer) : buffer_(&buffer) {}
+  void write(const std::vector<std::uint8_t>& bytes) override { buffer_->insert(buffer_->end(), bytes.begin(), bytes.end()); }
+  void commit() override {}
+
+ private:
+  std::vector<std::uint8_t>* buffer_;
+};
+
+// An input vertex: read and not used yet (pending, its grid position in the pool), or active.
+struct InputVertex {
+  std::uint32_t slot = kNone;     // active: its boundary slot
+  std::uint32_t pending = kNone;  // pending: its pool entry
+};
+
+class Encoder final : public StreamEncoder {
+ public:
+  Encoder(std::unique_ptr<Output> output, const StreamCodeOptions& options) : output_(std::move(output)), options_(options) {
+    if (options.bits < Quantization::kMinBits || options.bits > Quantization::kMaxBits)
+      throw Error("streaming coder: quantization bits must be 8..24, not " + std::to_string(options.bits));
+    if (options.faces_per_block == 0 || options.faces_per_block > kMaxBlockOps)
+      throw Error("streaming coder: faces per block must be 1.." + std::to_string(kMaxBlockOps));
+  }
+
+  const StreamCodeStats& stats() const override { return stats_; }
+
+  void begin(const StreamHeader& header) override {
+    source_ = header.source;
+    if (!header.bounding_box)
+      throw Error(source_, Location::none(),
+                  "the streaming coder needs the stream header's bounding box (the bounding-box-less float coding is "
+                  "not implemented)");
+    grid_.bits = options_.bits;
+    grid_.convention = QuantizationConvention::polystream;
+    grid_.min = header.bounding_box->min;
+    grid_.max = header.bounding_box->max;
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(grid_.min[k]) || !std::isfinite(grid_.max[k]) || grid_.min[k] > grid_.max[k])
+        throw Error(source_, Location::none(), "the stream header's bounding box must be finite with min <= max");
+      top_[k] = static_cast<std::int32_t>(grid_.top(k));
+    }
+    step_ = grid_.step();
+    FileHeader file;
+    file.bits = options_.bits;
+    file.box = *header.bounding_box;
+    file.vertices = header.vertex_count;
+    file.faces = header.face_count;
+    file.faces_per_block = options_.faces_per_block;
+    file.comments = header.comments;
+    const std::vector<std::uint8_t> bytes = header_bytes(file);
+    stats_.bytes += bytes.size();
+    output_->write(bytes);
+  }
+
+  void vertex(const std::array<double, 3>& position) override {
+    close_face();
+    const std::uint64_t index = vertices_read_++;
+    if (index >= stream_detail::IndexMap<InputVertex>::kEmpty) fail("more vertices than the coder can number");
+    Grid g;
+    for (int k = 0; k < 3; ++k) {
+      const double t = std::floor((position[k] - grid_.min[k]) / step_ + 0.5);
+      if (!(t >= 0 && t <= top_[k]))
+        fail("vertex " + std::to_string(index) + " lies outside the header's bounding box (or is not finite)");
+      g[k] = static_cast<std::int32_t>(t);
+    }
+    std::uint32_t entry;
+    if (free_pending_.empty()) {
+      entry = static_cast<std::uint32_t>(pending_.size());
+      pending_.emplace_back();
+    } else {
+      entry = free_pending_.back();
+      free_pending_.pop_back();
+    }
+    pending_[entry] = {g, static_cast<StreamIndex>(index)};
+    inputs_.insert(static_cast<StreamIndex>(index), InputVertex{kNone, entry});
+    ++element_;
+  }
+
+  void face(std::span<const StreamIndex> vertices) override {
+    close_face();
+    const std::size_t n = vertices.size();
+    if (n < 3 || n > kMaxDegree)
+      fail("a face of " + std::to_string(n) + " corners (the streaming coder codes 3.." + std::to_string(kMaxDegree) + ")");
+    known_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const InputVertex* v = inputs_.find(vertices[i]);
+      if (!v)
+        fail("the face references vertex " + std::to_string(vertices[i]) +
+             ", which is not read yet or already finalized (the streaming coder needs pre-order input)");
+      known_[i] = v->slot;
+    }
+    code_face(vertices);
+    ++element_;
+  }
+
+  void finalize(StreamIndex index) override {
+    if (face_open_) {
+      for (std::size_t i = 0; i < awaiting_.size(); ++i)
+        if (awaiting_input_[i] == index && !awaiting_final_[i]) {
+          awaiting_final_[i] = 1;
+          return;
+        }
+      close_face();
+    }
+    InputVertex* v = inputs_.find(index);
+    if (!v) fail("finalizing vertex " + std::to_string(index) + ", which is not read yet or already finalized");
+    if (v->slot == kNone) {
+      code_lone(v->pending, true);
+    } else {
+      begin_op(kFinalize);
+      encoder_.encode_uniform(boundary_.vertex(v->slot).active_at, boundary_.active_count() - 1);
+      boundary_.finalize(v->slot);
+      ++stats_.late_finalizations;
+      end_op();
+    }
+    inputs_.erase(index);
+  }
+
+  void end() override {
+    close_face();
+    std::vector<std::pair<StreamIndex, std::uint32_t>> left;
+    inputs_.for_each([&](StreamIndex key, const InputVertex& v) {
+      if (v.slot == kNone) left.emplace_back(key, v.pending);
+    });
+    std::sort(left.begin(), left.end());
+    for (const auto& [key, entry] : left) {
+      code_lone(entry, false);
+      inputs_.erase(key);
+    }
+    if (ops_in_block_ > 0) close_block();
+    std::vector<std::uint8_t> tail;
+    append_end(tail, stats_.vertices, stats_.faces);
+    stats_.bytes += tail.size();
+    output_->write(tail);
+    output_->commit();
+    stats_.width = boundary_.peak_active();
+    stats_.geometry_bits = geometry_bits_;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw Error(source_, Location::element(element_), "streaming coder: " + message);
+  }
+
+  void begin_op(Op op) {
+    const double before = encoder_.bits_spent();
+    models_.op_model().encode(encoder_, op);
+    models_.previous_op = op;
+    stats_.connectivity_bits += encoder_.bits_spent() - before;
+  }
+  void end_op() {
+    if (++ops_in_block_ == options_.faces_per_block) close_block();
+  }
+  void close_block() {
+    const std::vector<std::uint8_t> stream = encoder_.finish();
+    std::vector<std::uint8_t> block;
+    block.reserve(stream.size() + 12);
+    append_block(block, ops_in_block_, stream);
+    stats_.bytes += block.size();
+    ++stats_.blocks;
+    output_->write(block);
+    encoder_ = RangeEncoder();
+    ops_in_block_ = 0;
+  }
+
+  void code_position(const Grid& g, const Grid& prediction, Rule rule) {
+    const double before = encoder_.bits_spent();
+    models_.correctors.encode(encoder_, rule, corrector(g, prediction, top_));
+    models_.last_position = g;
+    geometry_bits_ += encoder_.bits_spent() - before;
+  }
+
+  void code_lone(std::uint32_t entry, bool finalized) {
+    begin_op(kLone);
+    code_position(pending_[entry].position, models_.last_position, Rule::none);
+    models_.lone_final.encode(encoder_, finalized);
+    free_pending_.push_back(entry);
+    ++stats_.vertices;
+    ++stats_.lone;
+    end_op();
+  }
+
+  // A new corner: its position, then it joins the active set.
+  std::uint32_t code_new(StreamIndex input, const Grid& prediction, Rule rule) {
+    InputVertex* v = inputs_.find(input);
+    const Grid g = pending_[v->pending].position;
+    code_position(g, prediction, rule);
+    free_pending_.push_back(v->pending);
+    v->pending = kNone;
+    v->slot = boundary_.add_vertex(g, stats_.vertices++);
+    if (slot_input_.size() <= v->slot) slot_input_.resize(v->slot + 1);
+    slot_input_[v->slot] = input;
+    return v->slot;
+  }
+
+  void locate_old(Op op, std::size_t corner, std::uint32_t slot) {
+    const int s = boundary_.cache_slot_of(slot);
+    SymbolModel& model = models_.cache_model(op, corner);
+    if (s >= 0) {
+      model.encode(encoder_, static_cast<std::uint32_t>(s));
+      ++stats_.cache_hits;
+    } else {
+      model.encode(encoder_, kCacheMiss);
+      encoder_.encode_uniform(boundary_.vertex(slot).active_at, boundary_.active_count() - 1);
+      ++stats_.index_codes;
+    }
+  }
+
+  void choose(const std::vector<std::uint32_t>& list, std::uint32_t id) {
+    if (list.size() < 2) return;
+    const auto at = static_cast<std::uint32_t>(std::find(list.begin(), list.end(), id) - list.begin());
+    encoder_.encode_uniform(at, static_cast<std::uint32_t>(list.size() - 1));
+  }
+
+  bool active_now(StreamIndex input) const { return inputs_.find(input)->slot != kNone; }
+  std::uint32_t slot_of(StreamIndex input) const { return inputs_.find(input)->slot; }
+
+  // Edge i (c_i -> c_i+1) runs against an open half-edge, before this face changes anything.
+  bool matched_before(std::size_t i) const {
+    const std::size_t n = known_.size(), j = (i + 1) % n;
+    return known_[i] != kNone && known_[j] != kNone && boundary_.find_edge(known_[j], known_[i]) != kNone;
+  }
+
+  // The rotation and op (section 4.2): a matched edge first, after an unmatched one when
+  // possible, preferring a cached corner; START: an old corner first, after a new one.
+  std::pair<std::size_t, Op> classify() {
+    const std::size_t n = known_.size();
+    matched_.resize(n);
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) any |= (matched_[i] = matched_before(i));
+    if (!any) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (known_[i] != kNone && known_[(i + n - 1) % n] == kNone) return {i, kStart};
+      return {0, kStart};
+    }
+    std::size_t best = n;
+    int best_score = -1;
+    for (int pass = 0; pass < 2 && best == n; ++pass) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!matched_[i] || (pass == 0 && matched_[(i + n - 1) % n])) continue;
+        const int score = boundary_.cache_slot_of(known_[i]) >= 0 ? 2 : boundary_.cache_slot_of(known_[(i + 1) % n]) >= 0 ? 1 : 0;
+        if (score > best_score) best = i, best_score = score;
+      }
+    }
+    const std::size_t c2 = (best + 2) % n;
+    if (known_[c2] == kNone) return {best, kAdd};
+    return {best, matched_[(best + 1) % n] ? kFill : kJoin};
+  }
+
+  void code_face(std::span<const StreamIndex> input) {
+    const std::size_t n = input.size();
+    const auto [r, op] = classify();
+    const Op previous = models_.previous_op;
+    begin_op(op);
+    const double before = encoder_.bits_spent();
+    const double geometry_before = geometry_bits_;
+    models_.degree_model().encode(encoder_, static_cast<std::uint32_t>(n - 3));
+    models_.previous_degree = degree_class(static_cast<std::uint32_t>(n));
+    rotated_.resize(n);
+    for (std::size_t j = 0; j < n; ++j) rotated_[j] = input[(r + j) % n];
+    named_.assign(n, kNone);
+    const auto position = [&](std::size_t j) { return boundary_.vertex(named_[j]).position; };
+    std::size_t first = 0;
+    if (op == kStart) {
+      int previous_flag = 2;
+      for (std::size_t j = 0; j < n; ++j) {
+        const bool old = active_now(rotated_[j]);
+        models_.old_flag[corner_class(j)][previous_flag].encode(encoder_, old);
+        previous_flag = old ? 1 : 0;
+        if (old) {
+          named_[j] = slot_of(rotated_[j]);
+          locate_old(kStart, j, named_[j]);
+        } else {
+          named_[j] = j == 0 ? code_new(rotated_[j], models_.last_position, Rule::none)
+                             : code_new(rotated_[j], position(j - 1), Rule::delta);
+        }
+      }
+      ++stats_.start;
+      first = n;
+    } else {
+      const std::uint32_t s0 = slot_of(rotated_[0]), s1 = slot_of(rotated_[1]);
+      const std::uint32_t he = boundary_.find_edge(s1, s0);
+      const int cached0 = boundary_.cache_slot_of(s0), cached1 = boundary_.cache_slot_of(s1);
+      SymbolModel& model = models_.edge[previous];
+      if (cached0 >= 0) {
+        model.encode(encoder_, static_cast<std::uint32_t>(cached0));
+        choose(boundary_.vertex(s0).incoming, he);
+        ++stats_.cache_hits;
+      } else if (cached1 >= 0) {
+        model.encode(encoder_, static_cast<std::uint32_t>(kCacheSlots + cached1));
+        choose(boundary_.vertex(s1).outgoing, he);
+        ++stats_.cache_hits;
+      } else {
+        model.encode(encoder_, kEdgeMiss);
+        encoder_.encode_uniform(boundary_.vertex(s0).active_at, boundary_.active_count() - 1);
+        choose(boundary_.vertex(s0).incoming, he);
+        ++stats_.index_codes;
+      }
+      named_[0] = s0;
+      named_[1] = s1;
+      if (op == kAdd) {
+        const Grid& across = boundary_.edge(he).across;
+        const Grid prediction = n == 3 ? parallelogram(position(0), position(1), across, top_)
+                                       : parallelogram(position(1), position(1), across, top_);
+        named_[2] = code_new(rotated_[2], prediction, Rule::across);
+        ++stats_.add;
+      } else if (op == kJoin) {
+        named_[2] = slot_of(rotated_[2]);
+        locate_old(kJoin, 2, named_[2]);
+        ++stats_.join;
+      } else {
+        named_[2] = slot_of(rotated_[2]);
+        choose(boundary_.vertex(s1).incoming, boundary_.find_edge(named_[2], s1));
+        ++stats_.fill;
+      }
+      first = 3;
+    }
+    for (std::size_t j = first; j < n; ++j) {
+      SymbolModel& model = models_.next_model(op, j + 1 == n);
+      if (!active_now(rotated_[j])) {
+        model.encode(encoder_, kNew);
+        named_[j] = code_new(rotated_[j], parallelogram(position(j - 1), position(j - 3), position(j - 2), top_), Rule::within);
+        continue;
+      }
+      named_[j] = slot_of(rotated_[j]);
+      const std::uint32_t along = boundary_.find_edge(named_[j], named_[j - 1]);
+      if (along != kNone) {
+        model.encode(encoder_, kAlong);
+        choose(boundary_.vertex(named_[j - 1]).incoming, along);
+      } else {
+        model.encode(encoder_, kOld);
+        locate_old(op, j, named_[j]);
+      }
+    }
+    boundary_.add_face(named_);
+    ++stats_.faces;
+    stats_.corners += n;
+    stats_.connectivity_bits += (encoder_.bits_spent() - before) - (geometry_bits_ - geometry_before);
+    // The face's distinct corners wait for their finalization flags.
+    awaiting_.clear();
+    awaiting_input_.clear();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (std::find(awaiting_.begin(), awaiting_.end(), named_[j]) != awaiting_.end()) continue;
+      awaiting_.push_back(named_[j]);
+      awaiting_input_.push_back(rotated_[j]);
+    }
+    awaiting_final_.assign(awaiting_.size(), 0);
+    face_open_ = true;
+  }
+
+  // The open face's finalization flags (section 4.2 step 5), then its op is complete.
+  void close_face() {
+    if (!face_open_) return;
+    face_open_ = false;
+    const double before = encoder_.bits_spent();
+    for (std::size_t i = 0; i < awaiting_.size(); ++i) {
+      const std::uint32_t slot = awaiting_[i];
+      const bool final = awaiting_final_[i] != 0;
+      models_.final_model(boundary_.vertex(slot), boundary_.open_edges(slot)).encode(encoder_, final);
+      if (final) {
+        boundary_.finalize(slot);
+        inputs_.erase(awaiting_input_[i]);
+      }
+    }
+    stats_.connectivity_bits += encoder_.bits_spent() - before;
+    end_op();
+  }
+
+  std::unique_ptr<Output> output_;
+  StreamCodeOptions options_;
+  StreamCodeStats stats_;
+  std::string source_;
+  Quantization grid_;
+  Tops top_{};
+  double step_ = 1;
+  std::uint64_t vertices_read_ = 0, element_ = 0;
+
+  struct Pending {
+    Grid position{};
+    StreamIndex input = 0;
+  };
+  std::vector<Pending> pending_;
+  std::vector<std::uint32_t> free_pending_;
+  stream_detail::IndexMap<InputVertex> inputs_;
+  std::vector<StreamIndex> slot_input_;
+
+  Boundary boundary_;
+  Models models_;
+  RangeEncoder encoder_;
+  std::uint32_t ops_in_block_ = 0;
+  double geometry_bits_ = 0;
+
+  std::vector<std::uint32_t> known_, named_;
+  std::vector<StreamIndex> rotated_;
+  std::vector<std::uint8_t> matched_;
+  bool face_open_ = false;
+  std::vector<std::uint32_t> awaiting_;
+  std::vector<StreamIndex> awaiting_input_;
+  std::vector<std::uint8_t> awaiting_final_;
+};
+
+}  // namespace
+
+std::unique_ptr<StreamEncoder> open_stream_encoder(const std::string& path, const StreamCodeOptions& options) {
+  return std::make_unique<Encoder>(std::make_unique<FileOutput>(path), options);
+}
+
+std::unique_ptr<StreamEncoder> open_stream_encoder(std::vector<std::uint8_t>& buffer, const StreamCodeOptions& options) {
+  return std::make_unique<Encoder>(std::make_unique<BufferOutput>(buffer), options);
+}
+
+}  // namespace ps

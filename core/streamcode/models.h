@@ -1,0 +1,90 @@
+#pragma once
+// The streaming coder's adaptive models and its shared syntax helpers (chapters-5-9 brief
+// sections 4.2-4.4): op symbols in the context of the previous op, cache / index location,
+// per-corner finalization in (open edges, use count) contexts, grid predictions and wrapped
+// correctors. Encoder and decoder each own one Models and use it in the same order.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/coding/coding.h"
+#include "core/geometry/corrector_coder.h"
+#include "core/streamcode/boundary.h"
+
+namespace ps::streamcode {
+
+enum Op : std::uint32_t { kStart = 0, kAdd, kJoin, kFill, kLone, kFinalize, kOpCount };
+// A polygon corner after c2: along the boundary, new, or another old vertex.
+enum Next : std::uint32_t { kAlong = 0, kNew, kOld, kNextCount };
+
+inline constexpr std::uint32_t kMaxDegree = 65536;
+inline constexpr std::uint32_t kEdgeMiss = 2 * kCacheSlots;  // edge symbol: c0 slot s, c1 slot s, miss
+inline constexpr std::uint32_t kCacheMiss = kCacheSlots;
+
+inline int corner_class(std::size_t corner) { return corner < 2 ? static_cast<int>(corner) : 2; }
+inline int degree_class(std::uint32_t degree) { return degree <= 3 ? 0 : degree == 4 ? 1 : 2; }
+
+struct Models {
+  Models();
+  std::vector<SymbolModel> op;             // [previous op]
+  std::vector<EscapeIntegerModel> degree;  // [previous degree class], n - 3
+  BitModel old_flag[3][3];                 // START: [corner class][previous corner: new, old, none]
+  std::vector<SymbolModel> edge;           // [previous op]
+  std::vector<SymbolModel> cache;          // [op][corner class]
+  std::vector<SymbolModel> next;           // [op][last corner?]
+  BitModel final_bit[4][15];               // [min(open edges, 3)][min(uses, 14)]
+  BitModel lone_final;
+  geometry::CorrectorCoder correctors;
+
+  Op previous_op = kStart;
+  int previous_degree = 0;
+  Grid last_position{};
+
+  SymbolModel& op_model() { return op[previous_op]; }
+  EscapeIntegerModel& degree_model() { return degree[previous_degree]; }
+  SymbolModel& cache_model(Op o, std::size_t corner) { return cache[o * 3 + corner_class(corner)]; }
+  SymbolModel& next_model(Op o, bool last) { return next[o * 2 + (last ? 1 : 0)]; }
+  BitModel& final_model(const Vertex& v, std::uint32_t open) {
+    return final_bit[open < 3 ? open : 3][v.uses < 14 ? v.uses : 14];
+  }
+};
+
+// The grid's largest value per axis.
+using Tops = std::array<std::int32_t, 3>;
+
+inline Grid clamp_to(const std::array<std::int64_t, 3>& p, const Tops& top) {
+  Grid g;
+  for (int k = 0; k < 3; ++k) g[k] = static_cast<std::int32_t>(p[k] < 0 ? 0 : p[k] > top[k] ? top[k] : p[k]);
+  return g;
+}
+// a + b - c, clamped.
+inline Grid parallelogram(const Grid& a, const Grid& b, const Grid& c, const Tops& top) {
+  return clamp_to({std::int64_t(a[0]) + b[0] - c[0], std::int64_t(a[1]) + b[1] - c[1], std::int64_t(a[2]) + b[2] - c[2]},
+                  top);
+}
+// actual - prediction, wrapped into [-(top + 1) / 2, ...] modulo top + 1 per axis.
+inline std::array<std::int64_t, 3> corrector(const Grid& actual, const Grid& prediction, const Tops& top) {
+  std::array<std::int64_t, 3> d;
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t range = std::int64_t(top[k]) + 1, low = -(range / 2);
+    d[k] = std::int64_t(actual[k]) - prediction[k];
+    if (d[k] < low) d[k] += range;
+    else if (d[k] > low + range - 1) d[k] -= range;
+  }
+  return d;
+}
+// prediction + d, unwrapped; false when the result leaves the grid (damaged input).
+inline bool apply_corrector(const Grid& prediction, const std::array<std::int64_t, 3>& d, const Tops& top, Grid& out) {
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t range = std::int64_t(top[k]) + 1;
+    std::int64_t x = std::int64_t(prediction[k]) + d[k];
+    if (x < 0) x += range;
+    else if (x > top[k]) x -= range;
+    if (x < 0 || x > top[k]) return false;
+    out[k] = static_cast<std::int32_t>(x);
+  }
+  return true;
+}
+
+}  // namespace ps::streamcode

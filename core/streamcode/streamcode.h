@@ -1,0 +1,118 @@
+#pragma once
+// Streaming compression of streaming meshes (chapters-5-9 brief section 4, after Isenburg,
+// Lindstrom & Snoeyink's SMC coder, SGP 2005): a StreamSink encoder that codes each face in
+// stream order by how it touches the stream boundary, and a decoder that emits StreamSink
+// events, so that both hold only the stream's active vertices (memory ~ the stream width).
+//
+// ---------------------------------------------------------------------------------------
+// WHAT IS KEPT
+//   - Faces in their exact order, each with its vertex cycle and orientation; a cycle may
+//     start at another corner (the coder rotates it, as SMC does).
+//   - Vertices are renumbered in order of first use: the decoder emits a vertex's event just
+//     before the first face that uses it, new corners in the decoded cycle's order. A vertex no
+//     face uses is kept at the point of its finalization (or at the end when never finalized).
+//   - Finalization: a vertex finalized directly after a face that uses it is that face's
+//     per-corner flag; a later finalization is an explicit operation at that point of the
+//     face sequence. So the output is compact pre-order when the input is.
+//   - Positions on a grid of 2^B - 1 steps over the header bounding box's longest side
+//     (core/geometry's Quantization, Polystream convention): within half a step.
+//   - Header comments, and the vertex and face counts when the input header declares them.
+// Input must be pre-order (each vertex before the first face using it): post-order is an error.
+// Faces have 3 to 65536 corners. Non-manifold, non-oriented and degenerate faces (a vertex
+// twice) need no special case: active vertices are addressed by index.
+//
+// CODING (per operation; models in core/coding; see docs/streamcode.md for the walk-through)
+//   op        START / ADD / JOIN / FILL (faces), LONE (a vertex no face used), FINALIZE (a late
+//             finalization), in the context of the previous op.
+//   degree    n - 3 in the context of the previous face's degree (3, 4, 5+).
+//   START     no face edge runs against a boundary half-edge. The cycle is rotated so that an
+//             old corner (already active) comes first, after a new one; per corner an old/new
+//             bit (context: corner 0/1/2+, previous bit); old corners are located.
+//   ADD/JOIN/ the cycle is rotated so that c0 -> c1 runs against a boundary half-edge c1 -> c0
+//   FILL      (and, when possible, c(n-1) -> c0 does not); that half-edge is located: c0 or c1
+//             in the cache, or c0's active index, then the half-edge among those ending at c0 /
+//             starting at c1 (uniform, only when there are several). c2 is new (ADD), the
+//             origin of a boundary half-edge ending at c1 (FILL), or another old vertex (JOIN).
+//             Corners c3.. of polygons: ALONG / NEW / OLD per corner, in the same way.
+//   locate    an old vertex: one of 4 cache slots (the previous face's first corners) or a
+//             miss and its index in the active set, uniform over the active count.
+//   final     per distinct corner after the face: finalized now?, in the context (min(open
+//             boundary half-edges at it, 3), min(use count, 14)).
+//   positions new corners only, predicted on the grid: ADD's c2 by the parallelogram
+//             c0 + c1 - across (across: the vertex before the matched half-edge's origin in its
+//             face, the third corner of a triangle); a polygon's c2 after a matched edge by
+//             2 c1 - across; later polygon corners by c(i) - c(i-1) + c(i-2); START corners
+//             by delta from the previous corner, the first by the last coded position.
+//             Correctors wrapped into each axis' range, coded by core/geometry's CorrectorCoder.
+//
+// ---------------------------------------------------------------------------------------
+// FILE FORMAT (".pss" by convention; little-endian; version 1)
+//   header   "PSSC", u16 version = 1, u8 mode = 1 (quantized), u8 bits (8..24),
+//            6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
+//            (UINT64_MAX = unknown), u32 faces per block (1..2^20), u32 comment count C,
+//            C x (u32 length L, L bytes), u32 CRC-32 of all header bytes before it.
+//   blocks   u32 op count K (1..2^20), u32 byte length L, L bytes of one range-coded stream
+//            (core/coding; the models continue from block to block, the range coder restarts),
+//            u32 CRC-32 of the block's 8 + L bytes before it. The encoder closes a block after
+//            `faces per block` ops (a face with its finalization flags is one op).
+//   end      u32 0 (a block with no ops), u64 vertices, u64 faces (what the stream held), u32
+//            CRC-32 of the 20 bytes before it.
+// Decoding checks every block's CRC before decoding it and that its ops used exactly its bytes;
+// a damaged or truncated block is a ps::Error naming the file and the block's byte offset,
+// after every event of the blocks before it has been delivered. A file without the end
+// marker is truncated.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/stream/stream.h"
+
+namespace ps {
+
+struct StreamCodeOptions {
+  unsigned bits = 16;                  // 8..24
+  std::uint32_t faces_per_block = 8192;  // ops per block (1..2^20)
+};
+
+// What an encoder coded, with the range coder's exact costs.
+struct StreamCodeStats {
+  std::uint64_t vertices = 0, faces = 0, corners = 0;
+  std::uint64_t start = 0, add = 0, join = 0, fill = 0, lone = 0, late_finalizations = 0;
+  std::uint64_t cache_hits = 0, index_codes = 0;  // old vertices (and edges) located
+  std::uint64_t blocks = 0, bytes = 0;            // bytes: the whole file
+  std::uint64_t width = 0;                        // most active vertices at once
+  double connectivity_bits = 0, geometry_bits = 0;
+};
+
+class StreamEncoder : public StreamSink {
+ public:
+  // Complete after end().
+  virtual const StreamCodeStats& stats() const = 0;
+};
+
+// An encoder writing `path` atomically (the file appears at end()). The header passed to
+// begin() must have a bounding box containing every position (ps::Error otherwise).
+std::unique_ptr<StreamEncoder> open_stream_encoder(const std::string& path, const StreamCodeOptions& options = {});
+// An encoder appending to `buffer` (complete after end(); `buffer` must outlive it).
+std::unique_ptr<StreamEncoder> open_stream_encoder(std::vector<std::uint8_t>& buffer,
+                                                   const StreamCodeOptions& options = {});
+
+struct StreamDecodeResult {
+  std::uint64_t vertices = 0, faces = 0;
+  unsigned bits = 0;
+  BoundingBox bounding_box;
+};
+
+// Whether `bytes` start like a streaming-coded file (the magic).
+bool is_stream_code(std::span<const std::uint8_t> bytes);
+
+// Decodes into `sink` (begin ... end). `source` names the input in messages.
+StreamDecodeResult decode_stream_code(std::span<const std::uint8_t> bytes, const std::string& source,
+                                      StreamSink& sink);
+// The same from a file, mapped and read once from start to end (pages released as it goes).
+StreamDecodeResult decode_stream_code_file(const std::string& path, StreamSink& sink);
+
+}  // namespace ps

@@ -1,0 +1,110 @@
+// The streaming coder (core/streamcode; chapters-5-9 brief section 4) against the SMC
+// numbers and the in-core degree coder: for each mesh, in the file's own face order and after
+// the breadth-first and Hilbert reorders, bytes and bits per vertex at B bits (default 16),
+// encode and decode throughput (million faces per second, best of R runs), the stream width.
+//
+//   bench_streamcode [--bits B] [--runs R] FILE...
+//
+// The degree coder row is `polystream encode --bits B` in process (encode_mesh +
+// write_coded_mesh). Not a test: ctest never runs it.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "core/common/error.h"
+#include "core/connectivity/connectivity.h"
+#include "core/io/io.h"
+#include "core/reorder/reorder.h"
+#include "core/stream/stream.h"
+#include "core/streamcode/streamcode.h"
+
+namespace {
+
+class NullSink final : public ps::StreamSink {
+ public:
+  void vertex(const std::array<double, 3>&) override { ++events; }
+  void face(std::span<const ps::StreamIndex>) override { ++events; }
+  void finalize(ps::StreamIndex) override { ++events; }
+  std::uint64_t events = 0;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void row(const std::string& name, const std::string& order, const ps::IndexedMesh& mesh, unsigned bits, int runs) {
+  ps::StreamCodeOptions options;
+  options.bits = bits;
+  std::vector<std::uint8_t> bytes;
+  ps::StreamCodeStats stats;
+  double encode = 1e30, decode = 1e30;
+  for (int r = 0; r < runs; ++r) {
+    bytes.clear();
+    const auto start = std::chrono::steady_clock::now();
+    const auto encoder = ps::open_stream_encoder(bytes, options);
+    ps::stream_indexed_mesh(mesh, *encoder);
+    encode = std::min(encode, seconds_since(start));
+    stats = encoder->stats();
+  }
+  for (int r = 0; r < runs; ++r) {
+    NullSink sink;
+    const auto start = std::chrono::steady_clock::now();
+    ps::decode_stream_code(bytes, name, sink);
+    decode = std::min(decode, seconds_since(start));
+  }
+  const double v = double(stats.vertices), f = double(stats.faces);
+  std::printf("| %s | %s | %llu | %llu | %zu | %.2f | %.2f | %.2f | %.2f | %.2f | %llu |\n", name.c_str(), order.c_str(),
+              static_cast<unsigned long long>(stats.vertices), static_cast<unsigned long long>(stats.faces), bytes.size(),
+              8.0 * double(bytes.size()) / v, stats.connectivity_bits / v, stats.geometry_bits / v, f / encode / 1e6,
+              f / decode / 1e6, static_cast<unsigned long long>(stats.width));
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  unsigned bits = 16;
+  int runs = 3;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--bits" && i + 1 < argc) bits = static_cast<unsigned>(std::atoi(argv[++i]));
+    else if (arg == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else files.push_back(arg);
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "usage: bench_streamcode [--bits B] [--runs R] FILE...\n");
+    return 1;
+  }
+  std::printf("| mesh | order | V | F | bytes | bpv | conn bpv | geom bpv | enc Mf/s | dec Mf/s | width |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  try {
+    for (const std::string& file : files) {
+      const std::string name = file.substr(file.find_last_of('/') + 1);
+      ps::IndexedMesh mesh = ps::load_mesh(file).mesh;
+      row(name, "file", mesh, bits, runs);
+      for (const ps::ReorderMethod method : {ps::ReorderMethod::breadth_first, ps::ReorderMethod::hilbert}) {
+        ps::ReorderOptions reorder;
+        reorder.method = method;
+        const ps::IndexedMesh reordered = ps::apply_order(mesh, ps::compute_order(mesh, reorder));
+        row(name, std::string(ps::reorder_method_name(method)), reordered, bits, runs);
+      }
+      ps::ConnectivityOptions degree;
+      degree.geometry.bits = bits;
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<std::uint8_t> coded = ps::write_coded_mesh(ps::encode_mesh(mesh, degree));
+      const double seconds = seconds_since(start);
+      std::printf("| %s | degree coder (in core) | %zu | %zu | %zu | %.2f | | | %.2f | | |\n", name.c_str(),
+                  mesh.vertex_count(), mesh.face_count(), coded.size(), 8.0 * double(coded.size()) / double(mesh.vertex_count()),
+                  double(mesh.face_count()) / seconds / 1e6);
+    }
+  } catch (const ps::Error& error) {
+    std::fprintf(stderr, "bench_streamcode: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}

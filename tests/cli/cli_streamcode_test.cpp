@@ -1,0 +1,60 @@
+// End-to-end tests of encode --coder stream and decode of its files.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/cli_runner.h"
+
+namespace ps::test {
+namespace {
+
+TEST(CliStreamCode, EncodesAnyInputAndDecodesToAnyFormat) {
+  TempDir dir;
+  const std::string mesh = dir.path("mesh.ply");
+  ASSERT_EQ(run_polystream({"generate", "holes", mesh, "--faces", "600"}).exit_code, 0);
+  ASSERT_EQ(run_polystream({"convert", mesh, dir.path("mesh.sma")}).exit_code, 0);
+  ASSERT_EQ(run_polystream({"convert", mesh, dir.path("mesh.smb")}).exit_code, 0);
+  for (const char* input : {"mesh.ply", "mesh.sma", "mesh.smb"}) {
+    SCOPED_TRACE(input);
+    const std::string coded = dir.path(std::string(input) + ".pss");
+    const CommandResult encoded =
+        run_polystream({"encode", dir.path(input), coded, "--coder", "stream", "--bits", "16", "--json"});
+    ASSERT_EQ(encoded.exit_code, 0) << encoded.err;
+    const auto report = nlohmann::json::parse(encoded.out);
+    for (const char* key : {"coder", "vertices", "faces", "connectivity_bits", "geometry_bits", "total_bytes",
+                            "bpv_connectivity", "bpv_total", "encode_seconds", "width", "blocks"})
+      EXPECT_TRUE(report.contains(key)) << key;
+    EXPECT_EQ(report["coder"], "stream");
+    EXPECT_EQ(report["faces"], 600);
+    EXPECT_EQ(report["bits"], 16);
+    for (const char* output : {"back.obj", "back.sma", "back.smb"}) {
+      SCOPED_TRACE(output);
+      const CommandResult back = run_polystream({"decode", coded, dir.path(output)});
+      ASSERT_EQ(back.exit_code, 0) << back.err;
+      // Half a step at 16 bits over the sphere's box (longest side at most 2) is below 1.53e-5.
+      const CommandResult same = run_polystream({"compare", mesh, dir.path(output), "--tolerance", "1.6e-5"});
+      EXPECT_EQ(same.exit_code, 0) << same.out;
+    }
+  }
+}
+
+TEST(CliStreamCode, ADamagedFileIsAnErrorWithItsByteOffsetAndNoOutput) {
+  TempDir dir;
+  const std::string mesh = dir.path("mesh.obj");
+  ASSERT_EQ(run_polystream({"generate", "torus", mesh, "--faces", "400"}).exit_code, 0);
+  const std::string coded = dir.path("mesh.pss");
+  ASSERT_EQ(run_polystream({"encode", mesh, coded, "--coder", "stream"}).exit_code, 0);
+  std::string bytes = read_file(coded);
+  bytes.resize(bytes.size() - 30);
+  write_file(dir.path("cut.pss"), bytes);
+  const CommandResult cut = run_polystream({"decode", dir.path("cut.pss"), dir.path("back.sma")});
+  EXPECT_EQ(cut.exit_code, 1);
+  EXPECT_NE(cut.err.find(dir.path("cut.pss") + ": byte "), std::string::npos) << cut.err;
+  EXPECT_NE(cut.err.find("truncated"), std::string::npos) << cut.err;
+  EXPECT_TRUE(read_file(dir.path("back.sma")).empty());  // nothing half-written
+  const CommandResult lossless = run_polystream({"encode", mesh, dir.path("x.pss"), "--coder", "stream", "--lossless"});
+  EXPECT_EQ(lossless.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace ps::test

@@ -1,0 +1,75 @@
+// Golden files freeze the streaming coder's format: re-encoding gives the same bytes, and the
+// stored files decode to the same stream (POLYSTREAM_REGENERATE_GOLDEN=1 rewrites them after
+// an intended format change, which must also bump the version).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include "tests/core/stream_test_util.h"
+#include "tests/core/streamcode_test_support.h"
+
+namespace ps {
+namespace {
+
+std::vector<std::uint8_t> read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void check_golden(const std::string& name, const std::vector<std::uint8_t>& encoded) {
+  const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/streamcode/" + name;
+  if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr)
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
+  const std::vector<std::uint8_t> golden = read_bytes(path);
+  ASSERT_FALSE(golden.empty()) << "missing golden file " << path << " (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
+  EXPECT_EQ(encoded, golden) << "the bitstream changed: bump the version or keep decoding the old one";
+}
+
+// Triangles, a quad, a pentagon, an unused vertex finalized between faces, a late
+// finalization, an unused vertex left at the end; the box gives a grid step of exactly 1.
+const std::vector<std::string> kHandStream = {
+    "v 0 0 0",   "v 100 0 0",   "v 0 100 0", "f 0 1 2",     "v 100 100 0", "f 2 1 3",   "x 1",
+    "v 50 50 9", "x 4",         "v 0 200 5", "v 100 200 5", "f 2 3 6 5",   "x 2",       "v 200 0 0",
+    "v 200 100 1", "v 300 50 2", "f 3 0 7 9 8", "x 7", "x 9", "x 0", "x 3", "v 7 7 7", "x 8"};
+
+TEST(StreamCodeGolden, HandMadeStreamDecodesToTheSameEvents) {
+  StreamHeader header;
+  header.source = "hand.sma";
+  header.bounding_box = BoundingBox{{0, 0, 0}, {65535, 65535, 65535}};
+  header.comments = {"golden"};
+  std::vector<std::uint8_t> encoded;
+  {
+    const auto encoder = open_stream_encoder(encoded);
+    test::replay(kHandStream, *encoder, header);
+  }
+  check_golden("golden_hand.pss", encoded);
+  test::RecordingSink decoded;
+  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand.pss"), "golden_hand.pss",
+                     decoded);
+  EXPECT_EQ(decoded.header.comments, header.comments);
+  // Renumbered in order of first use; flags follow their face in its cycle's order; the unused
+  // vertex 4 is coded where it was finalized, input 8's late finalization after the flags, and
+  // the unused, unfinalized input 10 at the end.
+  EXPECT_EQ(decoded.events,
+            (std::vector<std::string>{"begin", "v 0 0 0", "v 100 0 0", "v 0 100 0", "f 0 1 2", "v 100 100 0", "f 2 1 3",
+                                      "x 1", "v 50 50 9", "x 4", "v 100 200 5", "v 0 200 5", "f 2 3 5 6", "x 2",
+                                      "v 200 0 0", "v 300 50 2", "v 200 100 1", "f 3 0 7 8 9", "x 3", "x 0", "x 7",
+                                      "x 8", "x 9", "v 7 7 7", "end"}))
+      << ::testing::PrintToString(decoded.events);
+}
+
+TEST(StreamCodeGolden, TorusDecodesFaceByFace) {
+  const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
+  StreamCodeOptions options;
+  options.faces_per_block = 20;
+  const std::vector<std::uint8_t> encoded = test::encode_indexed(mesh, options);
+  check_golden("golden_torus.pss", encoded);
+  const test::DecodedStream decoded =
+      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus.pss"));
+  test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
+}
+
+}  // namespace
+}  // namespace ps
