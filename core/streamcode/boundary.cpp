@@ -82,7 +82,18 @@ void Boundary::add_face(std::span<const std::uint32_t> corners) {
     new_edge(a, b, vertices_[corners[(i + n - 1) % n]].position);
   }
   for (std::size_t i = 0; i < n; ++i) ++vertices_[corners[i]].uses;
-  for (int s = 0; s < kCacheSlots; ++s) cache_[s] = static_cast<std::size_t>(s) < n ? corners[s] : kNone;
+  // Move to front, last corner first so that c0 ends in slot 0.
+  for (std::size_t i = n; i-- > 0;) {
+    const std::uint32_t v = corners[i];
+    int at = kCacheSlots - 1;
+    for (int s = 0; s < kCacheSlots; ++s)
+      if (cache_[s] == v) {
+        at = s;
+        break;
+      }
+    for (int s = at; s > 0; --s) cache_[s] = cache_[s - 1];
+    cache_[0] = v;
+  }
 }
 
 void Boundary::finalize(std::uint32_t slot) {
@@ -95,8 +106,12 @@ void Boundary::finalize(std::uint32_t slot) {
   vertices_[moved].active_at = at;
   active_.pop_back();
   v.active_at = kNone;
-  for (std::uint32_t& c : cache_)
-    if (c == slot) c = kNone;
+  for (int s = 0; s < kCacheSlots; ++s)
+    if (cache_[s] == slot) {
+      for (int t = s; t + 1 < kCacheSlots; ++t) cache_[t] = cache_[t + 1];
+      cache_[kCacheSlots - 1] = kNone;
+      break;
+    }
   free_vertices_.push_back(slot);
 }
 

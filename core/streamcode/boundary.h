@@ -1,8 +1,8 @@
 #pragma once
 // The coder state both sides of the streaming coder keep (chapters-5-9 brief section 4.1, and
 // the update of 4.2 steps 4-5): active vertices with their grid positions, use counts and
-// open boundary half-edges, the indexable active set and the cache of the previous face's
-// corners. Encoder and decoder make the same calls in the same order, so every index and
+// open boundary half-edges, the indexable active set and a cache of the most recently used
+// vertices (SMC's holds the previous triangle's three; 16 here, most recent first). Encoder and decoder make the same calls in the same order, so every index and
 // candidate list is the same on both sides. Memory follows the number of active vertices and
 // open half-edges: records are pooled and reused, nothing is kept for finalized vertices.
 
@@ -14,7 +14,7 @@
 namespace ps::streamcode {
 
 inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-inline constexpr int kCacheSlots = 4;
+inline constexpr int kCacheSlots = 16;
 using Grid = std::array<std::int32_t, 3>;
 
 struct HalfEdge {
@@ -46,13 +46,14 @@ class Boundary {
 
   // The face (slots, in coded order) joins the mesh: each edge a -> b that runs against an
   // open half-edge b -> a closes it, every other edge becomes an open half-edge. All matches
-  // are found (and removed) before the new half-edges are added. Use counts grow; the cache
-  // becomes the face's first corners.
+  // are found (and removed) before the new half-edges are added. Use counts grow; the face's
+  // corners move to the front of the cache (most recently used first, c0 first).
   void add_face(std::span<const std::uint32_t> corners);
   // Removes the vertex from the active set and frees its open half-edges.
   void finalize(std::uint32_t slot);
 
-  // Cache slot s holds a vertex slot or kNone.
+  // Cache slot s holds a vertex slot or kNone: the most recently used active vertices, newest
+  // first, each once.
   const std::array<std::uint32_t, kCacheSlots>& cache() const { return cache_; }
   int cache_slot_of(std::uint32_t slot) const {
     for (int s = 0; s < kCacheSlots; ++s)
@@ -73,7 +74,12 @@ class Boundary {
   std::vector<HalfEdge> edges_;
   std::vector<std::uint32_t> free_edges_;
   std::vector<std::uint32_t> active_;
-  std::array<std::uint32_t, kCacheSlots> cache_{kNone, kNone, kNone, kNone};
+  std::array<std::uint32_t, kCacheSlots> cache_ = empty_cache();
+  static std::array<std::uint32_t, kCacheSlots> empty_cache() {
+    std::array<std::uint32_t, kCacheSlots> c;
+    c.fill(kNone);
+    return c;
+  }
   std::vector<std::uint8_t> matched_;  // scratch for add_face
   std::uint32_t peak_ = 0;
 };

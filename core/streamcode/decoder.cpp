@@ -111,7 +111,9 @@ class Decoder {
 
   std::uint32_t decode_active() {
     if (boundary_.active_count() == 0) damaged("an active-vertex index with no active vertex");
-    return boundary_.active_vertex(decoder_->decode_uniform(boundary_.active_count() - 1));
+    const std::uint32_t index = decode_active_index(*decoder_, models_.index_width, boundary_.active_count());
+    if (index == kNone) damaged("an active-vertex index beyond the active set");
+    return boundary_.active_vertex(index);
   }
 
   std::uint32_t decode_new(const Grid& prediction, Rule rule) {

@@ -150,7 +150,7 @@ class Encoder final : public StreamEncoder {
       code_lone(v->pending, true);
     } else {
       begin_op(kFinalize);
-      encoder_.encode_uniform(boundary_.vertex(v->slot).active_at, boundary_.active_count() - 1);
+      encode_active(v->slot);
       boundary_.finalize(v->slot);
       ++stats_.late_finalizations;
       end_op();
@@ -243,9 +243,13 @@ class Encoder final : public StreamEncoder {
       ++stats_.cache_hits;
     } else {
       model.encode(encoder_, kCacheMiss);
-      encoder_.encode_uniform(boundary_.vertex(slot).active_at, boundary_.active_count() - 1);
+      encode_active(slot);
       ++stats_.index_codes;
     }
+  }
+
+  void encode_active(std::uint32_t slot) {
+    encode_active_index(encoder_, models_.index_width, boundary_.vertex(slot).active_at, boundary_.active_count());
   }
 
   void choose(const std::vector<std::uint32_t>& list, std::uint32_t id) {
@@ -324,7 +328,7 @@ class Encoder final : public StreamEncoder {
       const std::uint32_t he = boundary_.find_edge(s1, s0);
       const int cached0 = boundary_.cache_slot_of(s0), cached1 = boundary_.cache_slot_of(s1);
       SymbolModel& model = models_.edge[previous];
-      if (cached0 >= 0) {
+      if (cached0 >= 0 && (cached1 < 0 || cached0 <= cached1)) {
         model.encode(encoder_, static_cast<std::uint32_t>(cached0));
         choose(boundary_.vertex(s0).incoming, he);
         ++stats_.cache_hits;
@@ -334,7 +338,7 @@ class Encoder final : public StreamEncoder {
         ++stats_.cache_hits;
       } else {
         model.encode(encoder_, kEdgeMiss);
-        encoder_.encode_uniform(boundary_.vertex(s0).active_at, boundary_.active_count() - 1);
+        encode_active(s0);
         choose(boundary_.vertex(s0).incoming, he);
         ++stats_.index_codes;
       }

@@ -4,6 +4,8 @@
 
 #include "core/streamcode/models.h"
 
+#include <algorithm>
+
 namespace ps::streamcode {
 
 Models::Models() {
@@ -12,6 +14,30 @@ Models::Models() {
   edge.assign(kOpCount, SymbolModel(kEdgeMiss + 1));
   cache.assign(4 * 3, SymbolModel(kCacheMiss + 1));
   next.assign(4 * 2, SymbolModel(kNextCount));
+}
+
+namespace {
+unsigned width_of(std::uint32_t value) { return value == 0 ? 0 : 32 - static_cast<unsigned>(__builtin_clz(value)); }
+}  // namespace
+
+void encode_active_index(RangeEncoder& encoder, SymbolModel& widths, std::uint32_t index, std::uint32_t count) {
+  const std::uint32_t d = count - 1 - index;
+  const unsigned w = width_of(d);
+  widths.encode(encoder, w);
+  if (w < 2) return;
+  const std::uint32_t base = 1u << (w - 1);
+  encoder.encode_uniform(d - base, std::min(base - 1, count - 1 - base));
+}
+
+std::uint32_t decode_active_index(RangeDecoder& decoder, SymbolModel& widths, std::uint32_t count) {
+  const unsigned w = widths.decode(decoder);
+  if (w > width_of(count - 1)) return kNone;
+  std::uint32_t d = w;  // 0 or 1
+  if (w >= 2) {
+    const std::uint32_t base = 1u << (w - 1);
+    d = base + decoder.decode_uniform(std::min(base - 1, count - 1 - base));
+  }
+  return count - 1 - d;
 }
 
 }  // namespace ps::streamcode

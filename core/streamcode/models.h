@@ -35,6 +35,7 @@ struct Models {
   std::vector<SymbolModel> next;           // [op][last corner?]
   BitModel final_bit[4][15];               // [min(open edges, 3)][min(uses, 14)]
   BitModel lone_final;
+  SymbolModel index_width{33};  // active indices: the bit width of their distance from the newest
   geometry::CorrectorCoder correctors;
 
   Op previous_op = kStart;
@@ -49,6 +50,13 @@ struct Models {
     return final_bit[open < 3 ? open : 3][v.uses < 14 ? v.uses : 14];
   }
 };
+
+// An active vertex by its distance from the newest end of the active set, d = count - 1 -
+// index: its bit width (adaptive), then the bits below the leading one (uniform, bounded by the
+// count), so recently activated vertices cost less than a uniform index.
+void encode_active_index(RangeEncoder& encoder, SymbolModel& widths, std::uint32_t index, std::uint32_t count);
+// kNone when the decoded width cannot occur for `count` (damaged input).
+std::uint32_t decode_active_index(RangeDecoder& decoder, SymbolModel& widths, std::uint32_t count);
 
 // The grid's largest value per axis.
 using Tops = std::array<std::int32_t, 3>;

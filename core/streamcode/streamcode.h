@@ -34,8 +34,10 @@
 //             starting at c1 (uniform, only when there are several). c2 is new (ADD), the
 //             origin of a boundary half-edge ending at c1 (FILL), or another old vertex (JOIN).
 //             Corners c3.. of polygons: ALONG / NEW / OLD per corner, in the same way.
-//   locate    an old vertex: one of 4 cache slots (the previous face's first corners) or a
-//             miss and its index in the active set, uniform over the active count.
+//   locate    an old vertex: one of 16 cache slots (the most recently used active vertices,
+//             newest first; SMC caches the previous triangle's three) or a miss and its index
+//             in the active set: the bit width of its distance from the newest end (adaptive),
+//             then the bits below the leading one (uniform).
 //   final     per distinct corner after the face: finalized now?, in the context (min(open
 //             boundary half-edges at it, 3), min(use count, 14)).
 //   positions new corners only, predicted on the grid: ADD's c2 by the parallelogram
