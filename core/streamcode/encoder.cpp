@@ -176,7 +176,10 @@ class Encoder final : public StreamEncoder {
     output_->write(tail);
     output_->commit();
     stats_.width = boundary_.peak_active();
+    // Everything in the coded streams that is not a position is connectivity (ops, degrees,
+    // locations, finalization); the container's framing is in neither.
     stats_.geometry_bits = geometry_bits_;
+    stats_.connectivity_bits = 8.0 * double(coded_bytes_) - geometry_bits_;
   }
 
  private:
@@ -185,16 +188,15 @@ class Encoder final : public StreamEncoder {
   }
 
   void begin_op(Op op) {
-    const double before = encoder_.bits_spent();
     models_.op_model().encode(encoder_, op);
     models_.previous_op = op;
-    stats_.connectivity_bits += encoder_.bits_spent() - before;
   }
   void end_op() {
     if (++ops_in_block_ == options_.faces_per_block) close_block();
   }
   void close_block() {
     const std::vector<std::uint8_t> stream = encoder_.finish();
+    coded_bytes_ += stream.size();
     std::vector<std::uint8_t> block;
     block.reserve(stream.size() + 12);
     append_block(block, ops_in_block_, stream);
@@ -298,8 +300,6 @@ class Encoder final : public StreamEncoder {
     const auto [r, op] = classify();
     const Op previous = models_.previous_op;
     begin_op(op);
-    const double before = encoder_.bits_spent();
-    const double geometry_before = geometry_bits_;
     models_.degree_model().encode(encoder_, static_cast<std::uint32_t>(n - 3));
     models_.previous_degree = degree_class(static_cast<std::uint32_t>(n));
     rotated_.resize(n);
@@ -381,7 +381,6 @@ class Encoder final : public StreamEncoder {
     boundary_.add_face(named_);
     ++stats_.faces;
     stats_.corners += n;
-    stats_.connectivity_bits += (encoder_.bits_spent() - before) - (geometry_bits_ - geometry_before);
     // The face's distinct corners wait for their finalization flags.
     awaiting_.clear();
     awaiting_input_.clear();
@@ -398,7 +397,6 @@ class Encoder final : public StreamEncoder {
   void close_face() {
     if (!face_open_) return;
     face_open_ = false;
-    const double before = encoder_.bits_spent();
     for (std::size_t i = 0; i < awaiting_.size(); ++i) {
       const std::uint32_t slot = awaiting_[i];
       const bool final = awaiting_final_[i] != 0;
@@ -408,7 +406,6 @@ class Encoder final : public StreamEncoder {
         inputs_.erase(awaiting_input_[i]);
       }
     }
-    stats_.connectivity_bits += encoder_.bits_spent() - before;
     end_op();
   }
 
@@ -435,6 +432,7 @@ class Encoder final : public StreamEncoder {
   RangeEncoder encoder_;
   std::uint32_t ops_in_block_ = 0;
   double geometry_bits_ = 0;
+  std::uint64_t coded_bytes_ = 0;
 
   std::vector<std::uint32_t> known_, named_;
   std::vector<StreamIndex> rotated_;
