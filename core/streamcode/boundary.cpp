@@ -31,8 +31,7 @@ std::uint32_t Boundary::add_vertex(const Grid& position, std::uint64_t output) {
   v.position = position;
   v.uses = 0;
   v.output = output;
-  v.active_at = static_cast<std::uint32_t>(active_.size());
-  active_.push_back(slot);
+  v.active_at = active_.add(slot, [this](std::uint32_t moved, std::uint32_t at) { vertices_[moved].active_at = at; });
   peak_ = std::max(peak_, active_count());
   return slot;
 }
@@ -100,11 +99,7 @@ void Boundary::finalize(std::uint32_t slot) {
   Vertex& v = vertices_[slot];
   while (!v.incoming.empty()) free_edge(v.incoming.back());
   while (!v.outgoing.empty()) free_edge(v.outgoing.back());
-  const std::uint32_t at = v.active_at;
-  const std::uint32_t moved = active_.back();
-  active_[at] = moved;
-  vertices_[moved].active_at = at;
-  active_.pop_back();
+  active_.remove(v.active_at);
   v.active_at = kNone;
   for (int s = 0; s < kCacheSlots; ++s)
     if (cache_[s] == slot) {

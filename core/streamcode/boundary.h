@@ -11,6 +11,8 @@
 #include <span>
 #include <vector>
 
+#include "core/streamcode/active_set.h"
+
 namespace ps::streamcode {
 
 inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
@@ -25,7 +27,7 @@ struct HalfEdge {
 struct Vertex {
   Grid position{};
   std::uint32_t uses = 0;
-  std::uint32_t active_at = kNone;  // position in the active set
+  std::uint32_t active_at = kNone;  // position in the active set's order
   std::uint64_t output = 0;         // index in the decoded stream
   std::vector<std::uint32_t> incoming, outgoing;  // open half-edges ending / starting here
 };
@@ -37,8 +39,10 @@ class Boundary {
   Vertex& vertex(std::uint32_t slot) { return vertices_[slot]; }
   const HalfEdge& edge(std::uint32_t id) const { return edges_[id]; }
 
-  std::uint32_t active_count() const { return static_cast<std::uint32_t>(active_.size()); }
-  std::uint32_t active_vertex(std::uint32_t index) const { return active_[index]; }
+  std::uint32_t active_count() const { return active_.size(); }
+  // Active index: the rank of the vertex in order of activation, and back.
+  std::uint32_t active_index(std::uint32_t slot) const { return active_.rank(vertices_[slot].active_at); }
+  std::uint32_t active_vertex(std::uint32_t index) const { return active_.at_rank(index); }
   std::uint32_t peak_active() const { return peak_; }
 
   // The open half-edge from -> to ending at `to`, or kNone (the first one in `to`'s list).
@@ -73,7 +77,7 @@ class Boundary {
   std::vector<std::uint32_t> free_vertices_;
   std::vector<HalfEdge> edges_;
   std::vector<std::uint32_t> free_edges_;
-  std::vector<std::uint32_t> active_;
+  ActiveSet active_;
   std::array<std::uint32_t, kCacheSlots> cache_ = empty_cache();
   static std::array<std::uint32_t, kCacheSlots> empty_cache() {
     std::array<std::uint32_t, kCacheSlots> c;

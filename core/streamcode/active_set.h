@@ -1,0 +1,84 @@
+#pragma once
+// The indexable set of active vertices (chapters-5-9 brief section 4.1), in order of
+// activation: a vertex's index is the number of active vertices activated before it, so the
+// distance from the newest (what the coder codes) is small for recently activated vertices.
+// SMC refills a removed slot with another element, which scrambles that order; here removal
+// leaves a hole, a Fenwick tree over the holes gives ranks in O(log n), and the array is
+// compacted when holes outnumber the live entries (deterministic, so both sides agree).
+
+#include <cstdint>
+#include <vector>
+
+namespace ps::streamcode {
+
+class ActiveSet {
+ public:
+  std::uint32_t size() const { return live_; }
+  // Appends `value` (a vertex slot); returns its position (valid until the next compaction,
+  // which reports moves through `moved`).
+  template <typename Moved>
+  std::uint32_t add(std::uint32_t value, Moved&& moved) {
+    if (order_.size() == tree_.size()) rebuild(moved);
+    const auto position = static_cast<std::uint32_t>(order_.size());
+    order_.push_back(value);
+    bump(position, +1);
+    ++live_;
+    return position;
+  }
+  void remove(std::uint32_t position) {
+    order_[position] = kHole;
+    bump(position, -1);
+    --live_;
+  }
+  // The number of live entries before `position`.
+  std::uint32_t rank(std::uint32_t position) const {
+    std::int64_t sum = 0;
+    for (std::size_t i = position; i > 0; i &= i - 1) sum += tree_[i - 1];
+    return static_cast<std::uint32_t>(sum);
+  }
+  // The live entry of rank r (r < size()).
+  std::uint32_t at_rank(std::uint32_t r) const {
+    std::size_t position = 0;
+    std::int64_t left = r;
+    for (std::size_t step = top_bit(); step > 0; step >>= 1) {
+      if (position + step <= tree_.size() && tree_[position + step - 1] <= left) {
+        position += step;
+        left -= tree_[position - 1];
+      }
+    }
+    return order_[position];
+  }
+
+ private:
+  static constexpr std::uint32_t kHole = 0xFFFFFFFFu;
+  std::size_t top_bit() const {
+    std::size_t bit = 1;
+    while (bit * 2 <= tree_.size()) bit *= 2;
+    return tree_.empty() ? 0 : bit;
+  }
+  void bump(std::size_t position, std::int32_t delta) {
+    for (std::size_t i = position + 1; i <= tree_.size(); i += i & (~i + 1)) tree_[i - 1] += delta;
+  }
+  // Drops the holes and sizes the tree for at least twice the live entries.
+  template <typename Moved>
+  void rebuild(Moved&& moved) {
+    std::vector<std::uint32_t> kept;
+    kept.reserve(live_);
+    for (const std::uint32_t value : order_)
+      if (value != kHole) {
+        moved(value, static_cast<std::uint32_t>(kept.size()));
+        kept.push_back(value);
+      }
+    order_.swap(kept);
+    std::size_t capacity = 64;
+    while (capacity < 2 * order_.size() + 2) capacity *= 2;
+    tree_.assign(capacity, 0);
+    for (std::size_t p = 0; p < order_.size(); ++p) bump(p, +1);
+  }
+
+  std::vector<std::uint32_t> order_;
+  std::vector<std::int32_t> tree_;
+  std::uint32_t live_ = 0;
+};
+
+}  // namespace ps::streamcode
