@@ -2,13 +2,21 @@
 
 #include <cstdio>
 
+#include "app/cli/stream_code.h"
 #include "core/io/io.h"
+#include "core/streamcode/streamcode.h"
 
 namespace ps::cli {
 
 bool is_stream_file(const std::string& path) { return stream_format_from_extension(path).has_value(); }
 
 SourceMesh load_any_mesh(const std::string& path) {
+  if (is_stream_coded_file(path)) {
+    MeshBuilder builder;
+    StreamToMesh to_mesh(builder);
+    decode_stream_code_file(path, to_mesh);
+    return SourceMesh{builder.take(), "stream-coded", builder.warnings()};
+  }
   if (is_stream_file(path)) {
     MeshBuilder builder;
     StreamToMesh to_mesh(builder);
@@ -20,6 +28,10 @@ SourceMesh load_any_mesh(const std::string& path) {
 }
 
 void stream_any_mesh(const std::string& path, StreamSink& sink, bool keep_positions) {
+  if (is_stream_coded_file(path)) {
+    decode_stream_code_file(path, sink);
+    return;
+  }
   if (is_stream_file(path)) {
     read_stream(path, sink);
     return;

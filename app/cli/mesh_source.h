@@ -1,6 +1,7 @@
 #pragma once
 // The one place the CLI turns a file name into meshes or streams, whatever its format: indexed
-// formats (OBJ, PLY, ...) through core/io, streaming formats (SMA, SMB) through core/stream.
+// formats (OBJ, PLY, ...) through core/io, streaming formats (SMA, SMB) through core/stream,
+// streaming-coded files (recognised by their magic) through core/streamcode's decoder.
 
 #include <string>
 #include <vector>

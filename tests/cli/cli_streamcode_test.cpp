@@ -56,5 +56,21 @@ TEST(CliStreamCode, ADamagedFileIsAnErrorWithItsByteOffsetAndNoOutput) {
   EXPECT_EQ(lossless.exit_code, 1);
 }
 
+TEST(CliStreamCode, OtherCommandsReadStreamCodedFilesAsStreams) {
+  TempDir dir;
+  const std::string mesh = dir.path("mesh.obj");
+  ASSERT_EQ(run_polystream({"generate", "grid", mesh, "--faces", "300"}).exit_code, 0);
+  const std::string coded = dir.path("mesh.pss");
+  ASSERT_EQ(run_polystream({"encode", mesh, coded, "--coder", "stream"}).exit_code, 0);
+  const CommandResult metrics = run_polystream({"metrics", coded, "--json"});
+  ASSERT_EQ(metrics.exit_code, 0) << metrics.err;
+  const auto report = nlohmann::json::parse(metrics.out);
+  EXPECT_EQ(report["faces"], 300);
+  EXPECT_EQ(report["order"], "pre");
+  EXPECT_EQ(report["compact"], true);
+  // A grid of spacing 1/18 over [0,1]: half a step at 12 bits is 1.23e-4.
+  EXPECT_EQ(run_polystream({"compare", mesh, coded, "--tolerance", "1.3e-4"}).exit_code, 0);
+}
+
 }  // namespace
 }  // namespace ps::test
