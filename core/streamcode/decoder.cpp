@@ -75,7 +75,7 @@ class Decoder {
   void decode_op() {
     const auto op = static_cast<Op>(models_.op_model().decode(*decoder_));
     const Op previous = models_.previous_op;
-    models_.previous_op = op;
+    models_.push_op(op);
     switch (op) {
       case kLone: {
         const Grid g = decode_position(models_.last_position, Rule::none);
@@ -153,7 +153,8 @@ class Decoder {
       }
       first = n;
     } else {
-      const std::uint32_t symbol = models_.edge[previous].decode(*decoder_);
+      const std::uint32_t symbol = models_.edge_model(previous).decode(*decoder_);
+      models_.previous_edge = edge_class(symbol);
       std::uint32_t he;
       if (symbol < kCacheSlots) {
         const std::uint32_t s0 = boundary_.cache()[symbol];

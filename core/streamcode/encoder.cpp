@@ -189,7 +189,7 @@ class Encoder final : public StreamEncoder {
 
   void begin_op(Op op) {
     models_.op_model().encode(encoder_, op);
-    models_.previous_op = op;
+    models_.push_op(op);
   }
   void end_op() {
     if (++ops_in_block_ == options_.faces_per_block) close_block();
@@ -327,17 +327,18 @@ class Encoder final : public StreamEncoder {
       const std::uint32_t s0 = slot_of(rotated_[0]), s1 = slot_of(rotated_[1]);
       const std::uint32_t he = boundary_.find_edge(s1, s0);
       const int cached0 = boundary_.cache_slot_of(s0), cached1 = boundary_.cache_slot_of(s1);
-      SymbolModel& model = models_.edge[previous];
-      if (cached0 >= 0 && (cached1 < 0 || cached0 <= cached1)) {
-        model.encode(encoder_, static_cast<std::uint32_t>(cached0));
+      const std::uint32_t symbol = cached0 >= 0 && (cached1 < 0 || cached0 <= cached1) ? static_cast<std::uint32_t>(cached0)
+                                   : cached1 >= 0 ? static_cast<std::uint32_t>(kCacheSlots + cached1)
+                                                  : kEdgeMiss;
+      models_.edge_model(previous).encode(encoder_, symbol);
+      models_.previous_edge = edge_class(symbol);
+      if (symbol < kCacheSlots) {
         choose(boundary_.vertex(s0).incoming, he);
         ++stats_.cache_hits;
-      } else if (cached1 >= 0) {
-        model.encode(encoder_, static_cast<std::uint32_t>(kCacheSlots + cached1));
+      } else if (symbol < kEdgeMiss) {
         choose(boundary_.vertex(s1).outgoing, he);
         ++stats_.cache_hits;
       } else {
-        model.encode(encoder_, kEdgeMiss);
         encode_active(s0);
         choose(boundary_.vertex(s0).incoming, he);
         ++stats_.index_codes;

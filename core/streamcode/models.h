@@ -22,15 +22,24 @@ inline constexpr std::uint32_t kMaxDegree = 65536;
 inline constexpr std::uint32_t kEdgeMiss = 2 * kCacheSlots;  // edge symbol: c0 slot s, c1 slot s, miss
 inline constexpr std::uint32_t kCacheMiss = kCacheSlots;
 
+// The edge symbol's class, the context of the next one: c0 in slot 0..3, c0 further, c1 in slot
+// 0..3, c1 further, miss (strips alternate between a few of these).
+inline constexpr int kEdgeClasses = 11;
+inline int edge_class(std::uint32_t symbol) {
+  if (symbol >= kEdgeMiss) return 10;
+  const int slot = static_cast<int>(symbol % kCacheSlots), base = symbol < kCacheSlots ? 0 : 5;
+  return base + (slot < 4 ? slot : 4);
+}
+
 inline int corner_class(std::size_t corner) { return corner < 2 ? static_cast<int>(corner) : 2; }
 inline int degree_class(std::uint32_t degree) { return degree <= 3 ? 0 : degree == 4 ? 1 : 2; }
 
 struct Models {
   Models();
-  std::vector<SymbolModel> op;             // [previous op]
+  std::vector<SymbolModel> op;             // [previous op][the op before]
   std::vector<EscapeIntegerModel> degree;  // [previous degree class], n - 3
   BitModel old_flag[3][3];                 // START: [corner class][previous corner: new, old, none]
-  std::vector<SymbolModel> edge;           // [previous op]
+  std::vector<SymbolModel> edge;           // [previous op][previous edge class]
   std::vector<SymbolModel> cache;          // [op][corner class]
   std::vector<SymbolModel> next;           // [op][last corner?]
   BitModel final_bit[4][15];               // [min(open edges, 3)][min(uses, 14)]
@@ -38,11 +47,17 @@ struct Models {
   SymbolModel index_width{33};  // active indices: the bit width of their distance from the newest
   geometry::CorrectorCoder correctors;
 
-  Op previous_op = kStart;
+  Op previous_op = kStart, op_before = kStart;
+  int previous_edge = kEdgeClasses - 1;
   int previous_degree = 0;
   Grid last_position{};
 
-  SymbolModel& op_model() { return op[previous_op]; }
+  SymbolModel& op_model() { return op[previous_op * kOpCount + op_before]; }
+  void push_op(Op o) {
+    op_before = previous_op;
+    previous_op = o;
+  }
+  SymbolModel& edge_model(Op previous) { return edge[previous * kEdgeClasses + previous_edge]; }
   EscapeIntegerModel& degree_model() { return degree[previous_degree]; }
   SymbolModel& cache_model(Op o, std::size_t corner) { return cache[o * 3 + corner_class(corner)]; }
   SymbolModel& next_model(Op o, bool last) { return next[o * 2 + (last ? 1 : 0)]; }

@@ -23,15 +23,16 @@
 //
 // CODING (per operation; models in core/coding; see docs/streamcode.md for the walk-through)
 //   op        START / ADD / JOIN / FILL (faces), LONE (a vertex no face used), FINALIZE (a late
-//             finalization), in the context of the previous op.
+//             finalization), in the context of the previous two ops.
 //   degree    n - 3 in the context of the previous face's degree (3, 4, 5+).
 //   START     no face edge runs against a boundary half-edge. The cycle is rotated so that an
 //             old corner (already active) comes first, after a new one; per corner an old/new
 //             bit (context: corner 0/1/2+, previous bit); old corners are located.
 //   ADD/JOIN/ the cycle is rotated so that c0 -> c1 runs against a boundary half-edge c1 -> c0
 //   FILL      (and, when possible, c(n-1) -> c0 does not); that half-edge is located: c0 or c1
-//             in the cache, or c0's active index, then the half-edge among those ending at c0 /
-//             starting at c1 (uniform, only when there are several). c2 is new (ADD), the
+//             in the cache, or c0's active index (context: previous op and the previous edge
+//             symbol's class), then the half-edge among those ending at c0 / starting at c1
+//             (uniform, only when there are several). c2 is new (ADD), the
 //             origin of a boundary half-edge ending at c1 (FILL), or another old vertex (JOIN).
 //             Corners c3.. of polygons: ALONG / NEW / OLD per corner, in the same way.
 //   locate    an old vertex: one of 16 cache slots (the most recently used active vertices,
