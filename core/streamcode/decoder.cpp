@@ -43,6 +43,7 @@ class Decoder {
     Block block;
     while (reader_.next(block)) {
       block_ = &block;
+      block_positions_ = 0;
       RangeDecoder decoder(block.stream);
       decoder_ = &decoder;
       for (std::uint32_t op = 0; op < block.ops; ++op) decode_op();
@@ -102,6 +103,10 @@ class Decoder {
   }
 
   Grid decode_position(const Grid& prediction, Rule rule) {
+    // Three corrector symbols of 32-symbol models, each keeping at least 1/65536 of the range,
+    // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
+    // bounds what a hostile block can make the decoder allocate.
+    if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
     const std::array<std::int64_t, 3> d = models_.correctors.decode(*decoder_, rule);
     Grid g;
     if (!apply_corrector(prediction, d, top_, g)) damaged("a position off the grid");
@@ -215,7 +220,7 @@ class Decoder {
   Boundary boundary_;
   RangeDecoder* decoder_ = nullptr;
   const Block* block_ = nullptr;
-  std::uint64_t vertices_ = 0, faces_ = 0;
+  std::uint64_t vertices_ = 0, faces_ = 0, block_positions_ = 0;
   std::vector<std::uint32_t> named_, distinct_;
   std::vector<StreamIndex> output_;
 };

@@ -6,7 +6,7 @@
 //   bench_streamcode [--bits B] [--runs R] FILE...
 //
 // The degree coder row is `polystream encode --bits B` in process (encode_mesh +
-// write_coded_mesh). Not a test: ctest never runs it.
+// write_coded_mesh) on the positions and faces alone. Not a test: ctest never runs it.
 
 #include <algorithm>
 #include <chrono>
@@ -95,8 +95,15 @@ int main(int argc, char** argv) {
       }
       ps::ConnectivityOptions degree;
       degree.geometry.bits = bits;
+      // Positions and faces only, as in a stream (bun_zipper's confidence and intensity would
+      // otherwise travel raw in the attribute section).
+      ps::IndexedMesh bare;
+      bare.positions = mesh.positions;
+      bare.position_type = mesh.position_type;
+      bare.face_offsets = mesh.face_offsets;
+      bare.face_vertices = mesh.face_vertices;
       const auto start = std::chrono::steady_clock::now();
-      const std::vector<std::uint8_t> coded = ps::write_coded_mesh(ps::encode_mesh(mesh, degree));
+      const std::vector<std::uint8_t> coded = ps::write_coded_mesh(ps::encode_mesh(bare, degree));
       const double seconds = seconds_since(start);
       std::printf("| %s | degree coder (in core) | %zu | %zu | %zu | %.2f | | | %.2f | | |\n", name.c_str(),
                   mesh.vertex_count(), mesh.face_count(), coded.size(), 8.0 * double(coded.size()) / double(mesh.vertex_count()),
