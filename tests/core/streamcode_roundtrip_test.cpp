@@ -22,6 +22,9 @@ struct Case {
   bool triangles;
 };
 
+// Names the case in messages (gtest would otherwise print its bytes, padding included).
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
+
 class StreamCodeGenerated : public ::testing::TestWithParam<Case> {};
 
 TEST_P(StreamCodeGenerated, RoundTripsFaceByFaceAtEveryPrecision) {
