@@ -46,6 +46,8 @@ struct Models {
   BitModel lone_final;
   SymbolModel index_width{33};  // active indices: the bit width of their distance from the newest
   geometry::CorrectorCoder correctors;
+  // One parallelogram per position here: no spread context (core/geometry's SPREAD).
+  static constexpr geometry::CorrectorCoder::Spreads kOnePrediction{};
 
   Op previous_op = kStart, op_before = kStart;
   int previous_edge = kEdgeClasses - 1;
