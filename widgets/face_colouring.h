@@ -25,7 +25,7 @@ namespace ps::gui {
 
 // external: the colours belong to someone else (the traversal view writes them); apply_colouring
 // leaves them as they are and the view shows no legend.
-enum class FaceColouring : std::uint8_t { uniform, degree, order, external };
+enum class FaceColouring : std::uint8_t { uniform, degree, order, external, vertex_order, vertex_span };
 
 using Rgb = std::array<std::uint8_t, 3>;
 
@@ -48,6 +48,29 @@ inline constexpr Rgb kUniformColour{200, 200, 190};
 // neither in the degree palette nor on the order ramp.
 inline constexpr Rgb kBorderColour{255, 0, 160};
 
+// A face's vertex span: largest - smallest of its vertex indices + 1 (0 for a face without
+// vertices). This is core/stream's per-face triangle span of stream_indexed_mesh_as_stored,
+// the height of the face's column in the layout diagram.
+std::uint64_t face_vertex_span(const IndexedMesh& mesh, std::size_t face);
+
+// The vertex order colouring's value of a face: the mean of its corners' v / (V - 1), in [0, 1].
+// The mean (not the first corner, nor colours interpolated across the face): one colour per
+// face keeps the colour array per cell, so recolouring, highlighting and picking stay per
+// face; a face whose corners lie far apart in the vertex order shows up in the span colouring,
+// which says it directly, instead of as a gradient across it.
+double vertex_order_value(const IndexedMesh& mesh, std::size_t face);
+
+// How the vertex span colouring maps spans to the ramp: [low, high] are the smallest and largest
+// span of the mesh's faces; log when high / low > kLogSpanRatio (then t = log(s / low) /
+// log(high / low)), else linear.
+inline constexpr double kLogSpanRatio = 50.0;
+struct SpanScale {
+  std::uint64_t low = 1, high = 1;
+  bool log = false;
+  double position(std::uint64_t span) const;  // in [0, 1]
+};
+SpanScale span_scale(const IndexedMesh& mesh);
+
 // Writes the colouring of every face into `colours` (3 components, one tuple per face, as
 // made by make_polydata) and marks it modified. O(faces).
 void apply_colouring(const IndexedMesh& mesh, FaceColouring colouring, vtkUnsignedCharArray* colours);
@@ -66,5 +89,7 @@ std::string grouped(std::uint64_t n);
 // The continuous legend of the order colouring: the ramp over face numbers 0 .. F-1, for a
 // vtkScalarBarActor.
 vtkSmartPointer<vtkLookupTable> order_lookup_table(std::size_t face_count);
+// The vertex span colouring's legend: the ramp over [low, high], log-scaled when scale.log.
+vtkSmartPointer<vtkLookupTable> span_lookup_table(const SpanScale& scale);
 
 }  // namespace ps::gui

@@ -22,6 +22,7 @@
 #include <QToolBar>
 #include <vtkGenericOpenGLRenderWindow.h>
 
+#include "widgets/layout_inspector.h"
 #include "widgets/mesh_view.h"
 #include "widgets/statistics_job.h"
 #include "widgets/stats_panel.h"
@@ -43,11 +44,16 @@ QString count(std::size_t n) { return QLocale(QLocale::English).toString(qulongl
 }  // namespace
 
 QString inspector_view_name(InspectorView view) {
-  return view == InspectorView::traversal ? QStringLiteral("traversal") : QStringLiteral("mesh");
+  switch (view) {
+    case InspectorView::traversal: return QStringLiteral("traversal");
+    case InspectorView::layout: return QStringLiteral("layout");
+    case InspectorView::mesh: break;
+  }
+  return QStringLiteral("mesh");
 }
 
 std::optional<InspectorView> inspector_view_from_name(const QString& name) {
-  for (const InspectorView view : {InspectorView::mesh, InspectorView::traversal})
+  for (const InspectorView view : {InspectorView::mesh, InspectorView::traversal, InspectorView::layout})
     if (name == inspector_view_name(view)) return view;
   return std::nullopt;
 }
@@ -62,7 +68,8 @@ MainWindow::MainWindow(QWidget* parent)
       traversal_(new TraversalController(this)),
       traversal_panel_(new TraversalPanel(traversal_, this)),
       traversal_dock_(new QDockWidget(tr("Traversal"), this)),
-      scene_(std::make_unique<TraversalScene>(view_->renderer())) {
+      scene_(std::make_unique<TraversalScene>(view_->renderer())),
+      layout_(new LayoutInspector(this, view_)) {
   setCentralWidget(view_);
   stats_dock_->setObjectName(QStringLiteral("statistics"));
   stats_dock_->setWidget(stats_);
@@ -74,7 +81,7 @@ MainWindow::MainWindow(QWidget* parent)
   traversal_dock_->setFeatures(stats_dock_->features());
   addDockWidget(Qt::RightDockWidgetArea, traversal_dock_);
   traversal_dock_->hide();
-  resizeDocks({stats_dock_, traversal_dock_}, {330, 420}, Qt::Horizontal);
+  resizeDocks({stats_dock_, traversal_dock_, layout_->dock()}, {330, 420, 500}, Qt::Horizontal);
   setAcceptDrops(true);
   createActions();
 
@@ -154,6 +161,8 @@ void MainWindow::createActions() {
       {QT_TR_NOOP("By Face &Degree"), FaceColouring::degree, Qt::Key_1},
       {QT_TR_NOOP("By Face &Order (layout)"), FaceColouring::order, Qt::Key_2},
       {QT_TR_NOOP("&Uniform"), FaceColouring::uniform, Qt::Key_3},
+      {QT_TR_NOOP("By &Vertex Order"), FaceColouring::vertex_order, Qt::Key_4},
+      {QT_TR_NOOP("By Vertex &Span"), FaceColouring::vertex_span, Qt::Key_5},
   };
   for (const auto& entry : kColourings) {
     QAction* action = colouring->addAction(tr(entry.text));
@@ -167,6 +176,7 @@ void MainWindow::createActions() {
   view->addSeparator();
   view->addAction(stats_dock_->toggleViewAction());
   view->addAction(traversal_dock_->toggleViewAction());
+  view->addAction(layout_->dock()->toggleViewAction());
   view->addSeparator();
   view_group_ = new QActionGroup(this);
   const struct {
@@ -174,7 +184,8 @@ void MainWindow::createActions() {
     InspectorView view;
     int key;
   } kViews[] = {{QT_TR_NOOP("&Mesh View"), InspectorView::mesh, int(Qt::CTRL) | int(Qt::Key_1)},
-                {QT_TR_NOOP("&Traversal View"), InspectorView::traversal, int(Qt::CTRL) | int(Qt::Key_2)}};
+                {QT_TR_NOOP("&Traversal View"), InspectorView::traversal, int(Qt::CTRL) | int(Qt::Key_2)},
+                {QT_TR_NOOP("&Layout View"), InspectorView::layout, int(Qt::CTRL) | int(Qt::Key_3)}};
   for (const auto& entry : kViews) {
     QAction* action = view->addAction(tr(entry.text));
     action->setCheckable(true);
@@ -256,6 +267,7 @@ void MainWindow::meshChanged(std::shared_ptr<const IndexedMesh> mesh, const QStr
   shown_mesh_ = std::move(mesh);
   shown_coded_ = std::move(coded);
   shown_mesh_name_ = name;
+  layout_->setMesh(shown_mesh_);
   // The traversal runs when it is looked at: now, or when the view is switched to.
   if (view_mode_ == InspectorView::traversal) traversal_->setMesh(shown_mesh_, shown_mesh_name_, shown_coded_);
 }
@@ -264,6 +276,7 @@ void MainWindow::setView(InspectorView view) {
   for (QAction* action : view_group_->actions())
     if (action->data().toInt() == int(view)) action->setChecked(true);
   if (view == view_mode_) return;
+  const InspectorView previous = view_mode_;
   view_mode_ = view;
   const bool traversal = view == InspectorView::traversal;
   for (QAction* action : traversal_panel_->shortcutActions()) action->setEnabled(traversal);
@@ -281,7 +294,7 @@ void MainWindow::setView(InspectorView view) {
     } else {
       showTraversalPosition();
     }
-  } else {
+  } else if (previous == InspectorView::traversal) {
     traversal_->setPlaying(false);
     scene_->setVisible(false);
     traversal_dock_->hide();
@@ -291,8 +304,12 @@ void MainWindow::setView(InspectorView view) {
     view_->setColouring(mesh_colouring_);
     view_->refresh();
   }
+  // The layout view has its own dock instead of the statistics, over the mesh colourings.
+  stats_dock_->setVisible(view == InspectorView::mesh);
+  layout_->setActive(view == InspectorView::layout);
+  const FaceColouring shown_colouring = traversal ? mesh_colouring_ : view_->colouring();
   for (QAction* action : colouring_group_->actions())
-    if (action->data().toInt() == int(mesh_colouring_)) action->setChecked(!traversal);
+    if (action->data().toInt() == int(shown_colouring)) action->setChecked(!traversal);
 }
 
 void MainWindow::onTraversalReady() {

@@ -25,6 +25,7 @@ class QProgressDialog;
 
 namespace ps::gui {
 
+class LayoutInspector;
 class MeshView;
 class StatisticsJob;
 class StatsPanel;
@@ -32,8 +33,8 @@ class TraversalController;
 class TraversalPanel;
 class TraversalScene;
 
-enum class InspectorView : std::uint8_t { mesh, traversal };
-// "mesh", "traversal"
+enum class InspectorView : std::uint8_t { mesh, traversal, layout };
+// "mesh", "traversal", "layout"
 QString inspector_view_name(InspectorView view);
 std::optional<InspectorView> inspector_view_from_name(const QString& name);
 
@@ -69,6 +70,7 @@ class MainWindow : public QMainWindow {
   TraversalController* traversal() const { return traversal_; }
   TraversalPanel* traversalPanel() const { return traversal_panel_; }
   TraversalScene* traversalScene() const { return scene_.get(); }
+  LayoutInspector* layout() const { return layout_; }
 
   // The file dialog's filter and the extensions drag and drop accepts.
   static QStringList meshFileExtensions();
@@ -135,6 +137,9 @@ class MainWindow : public QMainWindow {
   FaceColouring mesh_colouring_ = FaceColouring::degree;  // restored when leaving the traversal view
   bool mesh_borders_ = true;
   bool render_pending_ = false;
+
+  // The layout view (its diagram, metrics, 3D highlights and picking).
+  LayoutInspector* layout_;
 };
 
 }  // namespace ps::gui

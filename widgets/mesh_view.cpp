@@ -239,8 +239,10 @@ void MeshView::resetCamera() {
     // quarter of the width: in narrow views the legend overlaps the mesh's corner instead).
     const double w = std::max(width(), 1);
     const double legend_pixels = colouring_ == FaceColouring::degree  ? std::min(150.0, 0.4 * w) + 12.0
-                                 : colouring_ == FaceColouring::order ? 0.2 * w
-                                                                      : 0.0;
+                                 : colouring_ == FaceColouring::order || colouring_ == FaceColouring::vertex_order ||
+                                           colouring_ == FaceColouring::vertex_span
+                                       ? 0.2 * w
+                                       : 0.0;
     const double legend_strip = std::min(2.0 * legend_pixels / w, 0.5);
     // The widget's own size: the render window learns it only when first painted.
     const double aspect = w / std::max(height(), 1);
@@ -261,11 +263,21 @@ QImage MeshView::renderImage() {
 
 void MeshView::updateLegend() {
   const bool has_mesh = mesh_ != nullptr;
-  order_legend_->SetVisibility(has_mesh && colouring_ == FaceColouring::order);
+  const bool ramp = colouring_ == FaceColouring::order || colouring_ == FaceColouring::vertex_order ||
+                    colouring_ == FaceColouring::vertex_span;
+  order_legend_->SetVisibility(has_mesh && ramp);
   degree_legend_->SetVisibility(has_mesh && colouring_ == FaceColouring::degree);
   if (!has_mesh) return;
   if (colouring_ == FaceColouring::order) {
+    order_legend_->SetTitle("Face order");
     order_legend_->SetLookupTable(order_lookup_table(mesh_->face_count()));
+  } else if (colouring_ == FaceColouring::vertex_order) {
+    order_legend_->SetTitle("Vertex order");
+    order_legend_->SetLookupTable(order_lookup_table(mesh_->vertex_count()));
+  } else if (colouring_ == FaceColouring::vertex_span) {
+    const SpanScale scale = span_scale(*mesh_);
+    order_legend_->SetTitle(scale.log ? "Vertex span (log)" : "Vertex span");
+    order_legend_->SetLookupTable(span_lookup_table(scale));
   } else if (colouring_ == FaceColouring::degree) {
     std::vector<LegendEntry> entries = degree_legend(*mesh_);
     const vtkIdType border_edges = geometry_.borders->GetNumberOfLines();

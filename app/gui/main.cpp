@@ -1,9 +1,11 @@
-// polystream-gui [FILE] [--view mesh|traversal] [--coder C] [--focus F] [--direction D]
-//                [--step K] [--colouring degree|order|uniform] [--screenshot OUT.png] [--size WxH]
+// polystream-gui [FILE] [--view mesh|traversal|layout] [--coder C] [--focus F] [--direction D]
+//                [--step K] [--faces B:E] [--vertices B:E]
+//                [--colouring degree|order|uniform|vertex-order|vertex-span] [--screenshot OUT.png] [--size WxH]
 //
 // Opens FILE (by default a teaching mesh shipped in resources/meshes) in the main window, in
 // the mesh view or the traversal view (coder C, the degree coder's focus strategy F, encoding
-// or decoding, K steps applied). With --screenshot it renders that state at --size (default
+// or decoding, K steps applied) or the layout view (the diagram zoomed to faces B:E and vertices
+// B:E, "B:" for the rest). With --screenshot it renders that state at --size (default
 // 1280x800) into OUT.png and exits: 0 when the image was written, 1 with a message on stderr
 // when the file cannot be read, the coder fails, K is beyond the trace or the image cannot be
 // written. That batch mode is how the GUI is tested without a person.
@@ -16,8 +18,11 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
+#include <limits>
 #include <optional>
 
+#include "widgets/layout_controller.h"
+#include "widgets/layout_inspector.h"
 #include "widgets/main_window.h"
 #include "widgets/traversal_controller.h"
 
@@ -36,6 +41,8 @@ std::optional<ps::gui::FaceColouring> parse_colouring(const QString& name) {
   if (name == QLatin1String("degree")) return ps::gui::FaceColouring::degree;
   if (name == QLatin1String("order")) return ps::gui::FaceColouring::order;
   if (name == QLatin1String("uniform")) return ps::gui::FaceColouring::uniform;
+  if (name == QLatin1String("vertex-order")) return ps::gui::FaceColouring::vertex_order;
+  if (name == QLatin1String("vertex-span")) return ps::gui::FaceColouring::vertex_span;
   return std::nullopt;
 }
 
@@ -55,6 +62,17 @@ QString default_mesh(ps::gui::InspectorView view) {
 
 void fail(const QString& message) { std::fprintf(stderr, "polystream-gui: %s\n", qUtf8Printable(message)); }
 
+// "B:E" (E > B) or "B:" (to the end) as [B, E); nullopt when malformed.
+std::optional<ps::gui::FaceSpan> parse_span(const QString& text) {
+  const QStringList parts = text.split(QLatin1Char(':'));
+  if (parts.size() != 2) return std::nullopt;
+  bool begin_ok = false, end_ok = true;
+  const qulonglong begin = parts[0].toULongLong(&begin_ok);
+  const qulonglong end = parts[1].isEmpty() ? std::numeric_limits<qulonglong>::max() : parts[1].toULongLong(&end_ok);
+  if (!begin_ok || !end_ok || end <= begin) return std::nullopt;
+  return ps::gui::FaceSpan{begin, end};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,9 +91,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption size_option(QStringLiteral("size"), QStringLiteral("Window size (default 1280x800)."),
                                        QStringLiteral("WxH"), QStringLiteral("1280x800"));
   const QCommandLineOption colouring_option(QStringLiteral("colouring"),
-                                            QStringLiteral("Face colouring: degree (default), order or uniform."),
-                                            QStringLiteral("NAME"), QStringLiteral("degree"));
-  const QCommandLineOption view_option(QStringLiteral("view"), QStringLiteral("View: mesh (default) or traversal."),
+                                            QStringLiteral("Face colouring: degree (the default; order in the layout view), order, "
+                                                           "uniform, vertex-order or vertex-span."),
+                                            QStringLiteral("NAME"));
+  const QCommandLineOption view_option(QStringLiteral("view"), QStringLiteral("View: mesh (default), traversal or layout."),
                                        QStringLiteral("V"), QStringLiteral("mesh"));
   const QCommandLineOption coder_option(
       QStringLiteral("coder"),
@@ -89,21 +108,38 @@ int main(int argc, char** argv) {
                                             QStringLiteral("D"), QStringLiteral("encode"));
   const QCommandLineOption step_option(QStringLiteral("step"), QStringLiteral("Traversal steps applied (default 0)."),
                                        QStringLiteral("K"), QStringLiteral("0"));
+  const QCommandLineOption faces_option(QStringLiteral("faces"),
+                                        QStringLiteral("Layout view: show faces B to E-1 (B: for the rest)."), QStringLiteral("B:E"));
+  const QCommandLineOption vertices_option(QStringLiteral("vertices"),
+                                           QStringLiteral("Layout view: show vertices B to E-1 (B: for the rest)."),
+                                           QStringLiteral("B:E"));
   for (const QCommandLineOption* option : {&screenshot_option, &size_option, &colouring_option, &view_option, &coder_option,
-                                           &focus_option, &direction_option, &step_option})
+                                           &focus_option, &direction_option, &step_option, &faces_option, &vertices_option})
     parser.addOption(*option);
   parser.process(app);
 
-  const QString colouring_name = parser.value(colouring_option);
-  const std::optional<ps::gui::FaceColouring> colouring = parse_colouring(colouring_name);
-  if (!colouring) {
-    fail(QStringLiteral("--colouring: expected degree, order or uniform, got \"%1\"").arg(colouring_name));
-    return 1;
-  }
   const std::optional<ps::gui::InspectorView> view = ps::gui::inspector_view_from_name(parser.value(view_option));
   if (!view) {
-    fail(QStringLiteral("--view: expected mesh or traversal, got \"%1\"").arg(parser.value(view_option)));
+    fail(QStringLiteral("--view: expected mesh, traversal or layout, got \"%1\"").arg(parser.value(view_option)));
     return 1;
+  }
+  const QString colouring_name = parser.isSet(colouring_option)          ? parser.value(colouring_option)
+                                 : *view == ps::gui::InspectorView::layout ? QStringLiteral("order")
+                                                                           : QStringLiteral("degree");
+  const std::optional<ps::gui::FaceColouring> colouring = parse_colouring(colouring_name);
+  if (!colouring) {
+    fail(QStringLiteral("--colouring: expected degree, order, uniform, vertex-order or vertex-span, got \"%1\"")
+             .arg(colouring_name));
+    return 1;
+  }
+  std::optional<ps::gui::FaceSpan> faces, vertices;
+  for (const auto& [option, span] : {std::pair{&faces_option, &faces}, std::pair{&vertices_option, &vertices}}) {
+    if (!parser.isSet(*option)) continue;
+    *span = parse_span(parser.value(*option));
+    if (!*span) {
+      fail(QStringLiteral("--%1: expected B:E with E > B, or B:, got \"%2\"").arg(option->names().front(), parser.value(*option)));
+      return 1;
+    }
   }
   ps::gui::TraversalSettings settings;
   const std::optional<ps::ConnectivityCoder> coder =
@@ -151,6 +187,7 @@ int main(int argc, char** argv) {
   window.resize(*size);
   window.setColouring(*colouring);
   window.traversal()->setSettings(settings);
+  window.layout()->controller()->setRequestedRange(faces, vertices);
   window.setView(*view);
   bool stepped = false;
   // The requested step once the first run is there (interactive too).
@@ -195,6 +232,9 @@ int main(int argc, char** argv) {
       fail(message);
       QApplication::exit(1);
     });
+  } else if (*view == ps::gui::InspectorView::layout) {
+    // The diagram of the requested range at the dock's size, and the metrics.
+    QObject::connect(window.layout(), &ps::gui::LayoutInspector::shown, &app, save);
   } else {
     // The statistics follow the mesh (they are computed after it is shown): grab the window
     // when both are there.

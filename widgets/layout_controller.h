@@ -1,0 +1,111 @@
+#pragma once
+// The layout view's model (issue #7), plain Qt, no VTK: the mesh whose layout diagram is shown
+// (dissertation Figure 1.2, the mesh as stored: column f is face f, row v is vertex v, the
+// numbering of the 3D view), the range the diagram shows (zoom and pan), the last image
+// rendered for it (a LayoutRenderJob on a worker renders each new range at the diagram's
+// full resolution, the stale render cancelled), the faces hovered and selected in either view,
+// and the stream-quality metrics (a MetricsJob on a worker).
+//
+// Hover and selection are face ranges [first, last): a pixel column of a zoomed-out diagram
+// covers many faces. A face picked in the 3D view is a selection of one face; its vertices'
+// rows are marked too.
+
+#include <QImage>
+#include <QObject>
+#include <QSize>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "core/mesh/mesh.h"
+#include "core/stream/stream.h"
+#include "widgets/layout_range.h"
+
+namespace ps::gui {
+
+class LayoutRenderJob;
+class MetricsJob;
+
+using FaceSpan = std::pair<std::uint64_t, std::uint64_t>;  // faces [first, last); empty when equal
+
+class LayoutController : public QObject {
+  Q_OBJECT
+ public:
+  explicit LayoutController(QObject* parent = nullptr);
+  ~LayoutController() override;
+
+  // Shows `mesh` (whole, or the requested range), renders its diagram and measures it.
+  void setMesh(std::shared_ptr<const IndexedMesh> mesh);
+  const IndexedMesh* mesh() const { return mesh_.get(); }
+  const std::shared_ptr<const IndexedMesh>& sharedMesh() const { return mesh_; }
+
+  // The range the next mesh opens with (the command line's --faces / --vertices); unset ends
+  // are the mesh's counts. Applied by setMesh, clamped to the mesh.
+  void setRequestedRange(std::optional<FaceSpan> faces, std::optional<FaceSpan> vertices);
+
+  LayoutRange fullRange() const;
+  const LayoutRange& range() const { return range_; }
+  // Clamped to the mesh (at least one element each way); re-renders.
+  void setRange(const LayoutRange& range);
+  void resetRange() { setRange(fullRange()); }
+  // Zooms by `factor` (< 1 in) keeping the element at fractions (fx, fy) of the range in place.
+  void zoom(double factor, double fx, double fy);
+  // `range` moved by this many faces and vertices, clamped to the mesh (what a drag does).
+  LayoutRange moved(const LayoutRange& range, double faces, double vertices) const;
+
+  // The diagram's pixel size: images are rendered at it.
+  void setImageSize(QSize size);
+  QSize imageSize() const { return size_; }
+  // The last image rendered, and the range and size it shows (equal to range() and
+  // imageSize() when isCurrent()).
+  const QImage& image() const { return image_; }
+  const LayoutRange& imageRange() const { return image_range_; }
+  bool isCurrent() const { return !image_.isNull() && image_range_ == range_ && image_.size() == size_; }
+  bool isRendering() const { return render_pending_; }
+
+  // Hover (transient) and selection (sticky), as face ranges.
+  void setHovered(FaceSpan faces);
+  FaceSpan hovered() const { return hovered_; }
+  void setSelected(FaceSpan faces);
+  FaceSpan selected() const { return selected_; }
+  // The faces under pixel column x of the current range at the current size.
+  FaceSpan facesInColumn(int x) const;
+
+  MetricsJob* metricsJob() const { return metrics_job_; }
+  // The metrics of the current mesh, once measured.
+  const std::optional<StreamMetrics>& metrics() const { return metrics_; }
+  void remeasure();
+
+ signals:
+  void meshChanged();
+  void rangeChanged(const ps::gui::LayoutRange& range);
+  // A new image is there; `current` when it shows range() at imageSize().
+  void imageChanged(bool current);
+  void renderFailed(const QString& message);
+  void hoveredChanged(ps::gui::FaceSpan faces);
+  void selectedChanged(ps::gui::FaceSpan faces);
+  void metricsReady(const ps::StreamMetrics& metrics);
+
+ private:
+  void scheduleRender();
+  void render();
+
+  std::shared_ptr<const IndexedMesh> mesh_;
+  LayoutRange range_;
+  QSize size_;
+  QImage image_;
+  LayoutRange image_range_;
+  std::optional<FaceSpan> requested_faces_, requested_vertices_;
+  FaceSpan hovered_{0, 0}, selected_{0, 0};
+  LayoutRenderJob* render_job_;
+  MetricsJob* metrics_job_;
+  std::optional<StreamMetrics> metrics_;
+  QTimer render_timer_;  // coalesces the range changes of one event-loop turn into one render
+  bool render_pending_ = false;
+};
+
+}  // namespace ps::gui
+
+Q_DECLARE_METATYPE(ps::gui::FaceSpan)

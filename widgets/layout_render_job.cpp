@@ -1,0 +1,80 @@
+#include "widgets/layout_render_job.h"
+
+#include <QtConcurrent>
+
+#include <cstring>
+#include <exception>
+#include <new>
+
+namespace ps::gui {
+
+QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, StreamProgress* progress) {
+  LayoutOptions options;
+  options.width = std::uint32_t(std::max(size.width(), 1));
+  options.height = std::uint32_t(std::max(size.height(), 1));
+  options.face_begin = range.face_begin;
+  options.face_end = range.face_end;
+  options.vertex_begin = range.vertex_begin;
+  options.vertex_end = range.vertex_end;
+  LayoutRaster raster(options);
+  if (progress != nullptr) {
+    CancellableStream cancellable(raster, *progress);
+    stream_indexed_mesh_as_stored(mesh, cancellable);
+  } else {
+    stream_indexed_mesh_as_stored(mesh, raster);
+  }
+  const RgbaImage pixels = raster.image();
+  QImage image(int(pixels.width), int(pixels.height), QImage::Format_RGBA8888);
+  for (std::uint32_t y = 0; y < pixels.height; ++y)
+    std::memcpy(image.scanLine(int(y)), pixels.pixels.data() + std::size_t(y) * pixels.width * 4, std::size_t(pixels.width) * 4);
+  return image;
+}
+
+LayoutRenderJob::LayoutRenderJob(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<ps::gui::LayoutRange>();
+  connect(&watcher_, &QFutureWatcherBase::finished, this, &LayoutRenderJob::deliver);
+}
+
+LayoutRenderJob::~LayoutRenderJob() {
+  cancel();
+  watcher_.waitForFinished();
+}
+
+void LayoutRenderJob::cancel() {
+  ++generation_;
+  if (progress_ != nullptr) progress_->cancel = true;
+  progress_.reset();
+}
+
+void LayoutRenderJob::start(std::shared_ptr<const IndexedMesh> mesh, const LayoutRange& range, QSize size) {
+  cancel();
+  progress_ = std::make_shared<StreamProgress>();
+  const unsigned generation = generation_;
+  // The stale render, if any, keeps its own progress (now cancelled) and mesh until it stops.
+  watcher_.setFuture(QtConcurrent::run([mesh = std::move(mesh), range, size, progress = progress_, generation] {
+    Outcome outcome;
+    outcome.range = range;
+    outcome.generation = generation;
+    try {
+      outcome.image = render_layout(*mesh, range, size, progress.get());
+    } catch (const StreamCancelled&) {
+      outcome.cancelled = true;
+    } catch (const std::bad_alloc&) {
+      outcome.error = QStringLiteral("not enough memory for the layout diagram");
+    } catch (const std::exception& error) {
+      outcome.error = QString::fromStdString(error.what());
+    }
+    return outcome;
+  }));
+}
+
+void LayoutRenderJob::deliver() {
+  const Outcome outcome = watcher_.result();
+  if (outcome.generation != generation_ || outcome.cancelled) return;
+  if (outcome.error.isEmpty())
+    emit rendered(outcome.image, outcome.range);
+  else
+    emit failed(outcome.error);
+}
+
+}  // namespace ps::gui

@@ -1,0 +1,72 @@
+#pragma once
+// The layout view's side of the 3D view (issue #7): the faces hovered or selected in the
+// layout diagram highlighted in place in the view's face colour array (their own colours saved
+// and written back when the highlight moves, so a highlight costs the faces it covers, not the
+// mesh), and picking: a click (press and release without a drag, so the trackball still
+// rotates) on the 3D view picks the face under the cursor through a vtkCellPicker with a
+// vtkStaticCellLocator built once per mesh (on the first pick), not per click.
+
+#include <QObject>
+#include <QPoint>
+#include <vtkSmartPointer.h>
+
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "widgets/face_colouring.h"
+#include "widgets/layout_controller.h"
+
+class vtkCellPicker;
+class vtkPolyData;
+class vtkStaticCellLocator;
+
+namespace ps::gui {
+
+class MeshView;
+
+inline constexpr Rgb kHoveredFaceColour{25, 25, 30};
+inline constexpr Rgb kSelectedFaceColour{255, 255, 255};
+
+class LayoutScene : public QObject {
+  Q_OBJECT
+ public:
+  LayoutScene(MeshView* view, LayoutController* controller, QObject* parent = nullptr);
+  ~LayoutScene() override;
+
+  // Active: highlights drawn and clicks picked. Inactive: the colours are the view's own.
+  void setActive(bool active);
+  bool isActive() const { return active_; }
+
+  // The face under widget point `at` of the 3D view, if any (what a click selects).
+  std::optional<std::uint64_t> pickAt(QPoint at);
+  // How many times the locator was built (once per mesh), for tests.
+  int locatorBuilds() const { return locator_builds_; }
+
+ signals:
+  void facePicked(std::uint64_t face);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void restore();
+  void highlight();
+  void rehighlight();
+
+  MeshView* view_;
+  LayoutController* controller_;
+  bool active_ = false;
+  // The colours under the highlight: (face, its own colour).
+  std::vector<std::pair<std::uint64_t, Rgb>> saved_;
+  vtkPolyData* saved_for_ = nullptr;  // the poly data `saved_` belongs to
+  vtkSmartPointer<vtkCellPicker> picker_;
+  vtkSmartPointer<vtkStaticCellLocator> locator_;
+  vtkPolyData* located_ = nullptr;  // the poly data the locator was built for
+  int locator_builds_ = 0;
+  QPoint press_;
+  bool pressed_ = false;
+};
+
+}  // namespace ps::gui
