@@ -21,8 +21,16 @@ constexpr int kClickSlop = 3;  // pixels a click may move and still be a click, 
 LayoutScene::LayoutScene(MeshView* view, LayoutController* controller, QObject* parent)
     : QObject(parent), view_(view), controller_(controller) {
   view_->installEventFilter(this);
+  frame_.setSingleShot(true);
+  connect(&frame_, &QTimer::timeout, view_, &MeshView::refresh);
   connect(controller_, &LayoutController::hoveredChanged, this, &LayoutScene::rehighlight);
   connect(controller_, &LayoutController::selectedChanged, this, &LayoutScene::rehighlight);
+  // A new mesh: the old one's locator and poly data go.
+  connect(controller_, &LayoutController::meshChanged, this, [this] {
+    locator_ = nullptr;
+    picker_ = nullptr;
+    located_ = nullptr;
+  });
   // A colouring rewrites every face, the highlighted ones too: their saved colours are stale.
   connect(view_, &MeshView::colouringChanged, this, [this] {
     saved_.clear();
@@ -75,7 +83,10 @@ void LayoutScene::rehighlight() {
   const bool had = !saved_.empty();
   restore();
   highlight();
-  if (had || !saved_.empty()) view_->refresh();
+  if (had || !saved_.empty()) {
+    const bool large = view_->mesh() != nullptr && view_->mesh()->face_count() > kLargeMeshFaces;
+    frame_.start(large ? kLargeMeshFrameDelayMs : 0);
+  }
 }
 
 std::optional<std::uint64_t> LayoutScene::pickAt(QPoint at) {

@@ -5,9 +5,15 @@
 // mesh), and picking: a click (press and release without a drag, so the trackball still
 // rotates) on the 3D view picks the face under the cursor through a vtkCellPicker with a
 // vtkStaticCellLocator built once per mesh (on the first pick), not per click.
+//
+// The colours change at once; the frame that shows them is scheduled: on the next event-loop
+// turn, and on large meshes (whose frame in a software renderer takes a second) only once the
+// highlight has rested for kLargeMeshFrameDelayMs, so sweeping the cursor over the diagram
+// stays fluid and the 3D view follows when it stops.
 
 #include <QObject>
 #include <QPoint>
+#include <QTimer>
 #include <vtkSmartPointer.h>
 
 #include <cstdint>
@@ -28,6 +34,8 @@ class MeshView;
 
 inline constexpr Rgb kHoveredFaceColour{25, 25, 30};
 inline constexpr Rgb kSelectedFaceColour{255, 255, 255};
+inline constexpr std::size_t kLargeMeshFaces = 200000;
+inline constexpr int kLargeMeshFrameDelayMs = 150;
 
 class LayoutScene : public QObject {
   Q_OBJECT
@@ -60,11 +68,14 @@ class LayoutScene : public QObject {
   bool active_ = false;
   // The colours under the highlight: (face, its own colour).
   std::vector<std::pair<std::uint64_t, Rgb>> saved_;
-  vtkPolyData* saved_for_ = nullptr;  // the poly data `saved_` belongs to
+  // The poly data `saved_` and the locator belong to, held so that a new mesh's poly data can
+  // never reuse the address and inherit stale colours.
+  vtkSmartPointer<vtkPolyData> saved_for_;
   vtkSmartPointer<vtkCellPicker> picker_;
   vtkSmartPointer<vtkStaticCellLocator> locator_;
-  vtkPolyData* located_ = nullptr;  // the poly data the locator was built for
+  vtkSmartPointer<vtkPolyData> located_;
   int locator_builds_ = 0;
+  QTimer frame_;
   QPoint press_;
   bool pressed_ = false;
 };

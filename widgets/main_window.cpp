@@ -278,6 +278,8 @@ void MainWindow::setView(InspectorView view) {
   if (view == view_mode_) return;
   const InspectorView previous = view_mode_;
   view_mode_ = view;
+  // The layout view's highlights go first, before another view writes the colours.
+  if (previous == InspectorView::layout) layout_->setActive(false);
   const bool traversal = view == InspectorView::traversal;
   for (QAction* action : traversal_panel_->shortcutActions()) action->setEnabled(traversal);
   if (traversal) {

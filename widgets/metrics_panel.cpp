@@ -92,7 +92,7 @@ MetricsPanel::MetricsPanel(MetricsJob* job, QWidget* parent)
   layout->addWidget(status_);
   layout->addLayout(bar);
   layout->addWidget(table_, 3);
-  layout->addWidget(new QLabel(tr("Width along the stream (alive vertices; front span dashed):"), this));
+  layout->addWidget(new QLabel(tr("Width along the stream (alive vertices, left scale; front span dashed, right scale):"), this));
   layout->addWidget(plot_, 2);
 
   connect(cancel_, &QPushButton::clicked, job_, &MetricsJob::cancel);

@@ -1,8 +1,8 @@
 #pragma once
 // The width along the stream (issue #7's metrics view): StreamMetrics::width_series, the
 // largest number of alive vertices in each group of samples_face_step faces, as a line over
-// the face index, with the front span dashed on the same scale (clipped when it is far
-// wider), painted with QPainter. The hovered sample's values are shown in a tooltip.
+// the face index (left scale), with the front span dashed on its own scale (right: it is
+// often far wider), painted with QPainter. The hovered sample's values are shown in a tooltip.
 
 #include <QWidget>
 
