@@ -121,6 +121,26 @@ LayoutRange LayoutController::moved(const LayoutRange& range, double faces, doub
   return out;
 }
 
+void LayoutController::reveal(std::uint64_t face) {
+  if (mesh_ == nullptr || face >= mesh_->face_count()) return;
+  LayoutRange range = range_;
+  if (face < range.face_begin || face >= range.face_end) {
+    const std::uint64_t n = range.faces();
+    range.face_begin = face > n / 2 ? face - n / 2 : 0;
+    range.face_end = range.face_begin + n;
+  }
+  const auto corners = mesh_->face(face);
+  const bool row_shown = std::any_of(corners.begin(), corners.end(), [&](IndexedMesh::Index v) {
+    return v >= range.vertex_begin && v < range.vertex_end;
+  });
+  if (!row_shown && !corners.empty()) {
+    const std::uint64_t n = range.vertices(), v = *std::min_element(corners.begin(), corners.end());
+    range.vertex_begin = v > n / 2 ? v - n / 2 : 0;
+    range.vertex_end = range.vertex_begin + n;
+  }
+  setRange(range);  // clamped to the mesh
+}
+
 void LayoutController::setImageSize(QSize size) {
   size = size.expandedTo(QSize(1, 1));
   if (size == size_) return;

@@ -55,6 +55,11 @@ class LayoutController : public QObject {
   // `range` moved by this many faces and vertices, clamped to the mesh (what a drag does).
   LayoutRange moved(const LayoutRange& range, double faces, double vertices) const;
 
+  // Moves the range (keeping its size) so that face f's column and at least one of its
+  // vertices' rows are in it, centring what was outside; nothing when they already are. A face
+  // picked in 3D is then marked even when the diagram was zoomed elsewhere.
+  void reveal(std::uint64_t face);
+
   // The diagram's pixel size: images are rendered at it.
   void setImageSize(QSize size);
   QSize imageSize() const { return size_; }

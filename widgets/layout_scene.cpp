@@ -124,6 +124,7 @@ bool LayoutScene::eventFilter(QObject* watched, QEvent* event) {
     if (mouse->button() == Qt::LeftButton && (mouse->pos() - press_).manhattanLength() <= kClickSlop) {
       const std::optional<std::uint64_t> face = pickAt(mouse->pos());
       controller_->setSelected(face ? FaceSpan{*face, *face + 1} : FaceSpan{0, 0});
+      if (face) controller_->reveal(*face);
       if (face) emit facePicked(*face);
     }
   }

@@ -250,7 +250,10 @@ class LayoutViewTest : public QObject {
     ps::gui::MetricsJob job;
     QSignalSpy finished(&job, &ps::gui::MetricsJob::finished);
     QSignalSpy cancelled(&job, &ps::gui::MetricsJob::cancelled);
+    QSignalSpy progress(&job, &ps::gui::MetricsJob::progressChanged);
     job.start(grid(600, 600));
+    QVERIFY(!progress.isEmpty());
+    QCOMPARE(progress.first().at(1).value<std::uint64_t>(), std::uint64_t(360000));
     QVERIFY(job.isRunning());
     job.cancel();
     QCOMPARE(cancelled.count(), 1);
@@ -267,6 +270,19 @@ class LayoutViewTest : public QObject {
     QCOMPARE(got.front_span, expected.front_span);
     QCOMPARE(got.lifetime_histogram, expected.lifetime_histogram);
     QCOMPARE(got.width_series, expected.width_series);
+  }
+
+  // A render whose cancel flag is set stops with StreamCancelled (what makes a stale render
+  // stop early), and counts the faces it streamed.
+  void cancelledRenderStops() {
+    const auto mesh = grid(300, 300);
+    ps::gui::StreamProgress progress;
+    progress.cancel = true;
+    QVERIFY_EXCEPTION_THROWN(ps::gui::render_layout(*mesh, {0, 90000, 0, 90601}, QSize(64, 64), &progress), ps::gui::StreamCancelled);
+    QCOMPARE(progress.faces.load(), std::uint64_t(4096));
+    ps::gui::StreamProgress running;
+    QCOMPARE(ps::gui::render_layout(*mesh, {0, 90000, 0, 90601}, QSize(64, 64), &running), raster(*mesh, {0, 90000, 0, 90601}, QSize(64, 64)));
+    QCOMPARE(running.faces.load(), std::uint64_t(90000));
   }
 
   // A face picked in 3D (a click on it) is selected: its column and its vertices' rows are
@@ -322,6 +338,21 @@ class LayoutViewTest : public QObject {
         QVERIFY(row_marked);
       }
     }
+    QCOMPARE(scene->locatorBuilds(), 1);
+    // Zoomed away from the face, a pick brings its column and a row of it into the diagram.
+    const auto [far_face, far_at] = visible.front();
+    const LayoutRange elsewhere = far_face < mesh.face_count() / 2 ? LayoutRange{mesh.face_count() - 4, mesh.face_count(), 0, 3}
+                                                                    : LayoutRange{0, 4, 0, 3};
+    controller->setRange(elsewhere);
+    QVERIFY(far_face < controller->range().face_begin || far_face >= controller->range().face_end);
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, far_at);
+    QCOMPARE(controller->selected(), (FaceSpan{far_face, far_face + 1}));
+    QCOMPARE(controller->range().faces(), std::uint64_t(4));
+    QCOMPARE(controller->range().vertices(), std::uint64_t(3));
+    QVERIFY(far_face >= controller->range().face_begin && far_face < controller->range().face_end);
+    bool row_in = false;
+    for (const auto v : mesh.face(far_face)) row_in |= v >= controller->range().vertex_begin && v < controller->range().vertex_end;
+    QVERIFY(row_in);
     QCOMPARE(scene->locatorBuilds(), 1);
     // A click beside the mesh clears the selection and every colour is the colouring's again.
     QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
