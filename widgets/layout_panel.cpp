@@ -21,6 +21,10 @@ LayoutPanel::LayoutPanel(LayoutController* controller, QWidget* parent)
       message_(new QLabel(this)),
       reset_(new QPushButton(tr("Show All"), this)) {
   reset_->setToolTip(tr("Show every face and vertex (double click or 0 in the diagram)"));
+  // The range line grows with the hover and selection: it must never widen the dock (a wider
+  // diagram is a new render).
+  range_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  range_->setMinimumWidth(0);
   message_->setWordWrap(true);
   message_->hide();
   auto* top = new QHBoxLayout;

@@ -166,6 +166,9 @@ void MainWindow::createActions() {
   };
   for (const auto& entry : kColourings) {
     QAction* action = colouring->addAction(tr(entry.text));
+    // The toolbar's buttons say it shorter ("By Face &Order (layout)" -> "Face Order"), so the
+    // views' buttons fit beside them at 1280 pixels.
+    action->setIconText(action->text().remove(QLatin1Char('&')).remove(QStringLiteral("By ")).remove(QStringLiteral(" (layout)")));
     action->setCheckable(true);
     action->setShortcut(entry.key);
     action->setData(int(entry.colouring));
