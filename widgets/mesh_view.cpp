@@ -278,7 +278,14 @@ void MeshView::updateLegend() {
     const SpanScale scale = span_scale(*mesh_);
     order_legend_->SetTitle(scale.log ? "Vertex span (log)" : "Vertex span");
     order_legend_->SetLookupTable(span_lookup_table(scale));
-  } else if (colouring_ == FaceColouring::degree) {
+  }
+  if (ramp) {
+    // Integer scales: no more labels than integers in the range (a 3-face mesh's bar would
+    // otherwise repeat rounded labels).
+    const double* range = order_legend_->GetLookupTable()->GetRange();
+    order_legend_->SetNumberOfLabels(std::clamp(int(range[1] - range[0]) + 1, 2, 5));
+  }
+  if (colouring_ == FaceColouring::degree) {
     std::vector<LegendEntry> entries = degree_legend(*mesh_);
     const vtkIdType border_edges = geometry_.borders->GetNumberOfLines();
     if (borders_visible_ && border_edges > 0)
