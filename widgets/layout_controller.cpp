@@ -50,6 +50,8 @@ void LayoutController::setRequestedRange(std::optional<FaceSpan> faces, std::opt
 }
 
 void LayoutController::setMesh(std::shared_ptr<const IndexedMesh> mesh) {
+  render_job_->cancel();
+  metrics_job_->cancel();
   mesh_ = std::move(mesh);
   image_ = QImage();
   metrics_.reset();

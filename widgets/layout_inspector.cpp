@@ -29,7 +29,10 @@ LayoutInspector::~LayoutInspector() = default;
 
 void LayoutInspector::setMesh(std::shared_ptr<const IndexedMesh> mesh) {
   mesh_ = std::move(mesh);
-  if (active_ && mesh_ != controller_->sharedMesh()) controller_->setMesh(mesh_);
+  if (mesh_ == controller_->sharedMesh() || (!active_ && controller_->sharedMesh() == nullptr)) return;
+  // Inactive, the old mesh is let go at once (and its renders and metrics stopped) rather
+  // than held until the view is next looked at.
+  controller_->setMesh(active_ ? mesh_ : nullptr);
 }
 
 void LayoutInspector::setActive(bool active) {

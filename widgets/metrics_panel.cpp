@@ -98,6 +98,7 @@ MetricsPanel::MetricsPanel(MetricsJob* job, QWidget* parent)
   connect(cancel_, &QPushButton::clicked, job_, &MetricsJob::cancel);
   connect(job_, &MetricsJob::started, this, [this] {
     clear();
+    status_->setText(tr("Measuring the compact pre-order stream in the mesh's face order..."));
     progress_->setValue(0);
     progress_->show();
     cancel_->show();

@@ -592,6 +592,26 @@ class LayoutViewTest : public QObject {
     QVERIFY(QString::fromUtf8(gui.readAllStandardError()).contains(QStringLiteral("vertex-span")));
   }
 
+  // Out of the layout view, a new mesh replaces the old one at once (nothing keeps the old
+  // mesh alive); back in it, the new mesh is drawn and measured.
+  void inactiveViewLetsTheOldMeshGo() {
+    ps::gui::MainWindow window;
+    QVERIFY(open_layout(window, teaching("teaching-cube.obj")));
+    std::weak_ptr<const ps::IndexedMesh> old = window.layout()->controller()->sharedMesh();
+    QVERIFY(!old.expired());
+    window.setView(ps::gui::InspectorView::mesh);
+    QSignalSpy shown(&window, &ps::gui::MainWindow::meshShown);
+    window.openFile(teaching("teaching-torus.obj"));
+    QVERIFY(shown.wait(30000));
+    QCOMPARE(window.layout()->controller()->mesh(), nullptr);
+    QVERIFY(old.expired());
+    QSignalSpy layout_shown(window.layout(), &ps::gui::LayoutInspector::shown);
+    window.setView(ps::gui::InspectorView::layout);
+    QVERIFY(layout_shown.wait(30000) || window.layout()->isComplete());
+    QCOMPARE(window.layout()->controller()->mesh(), window.view()->mesh());
+    QCOMPARE(window.layout()->controller()->metrics()->faces, std::uint64_t(40));
+  }
+
   // Ctrl+3 and the keys 4 and 5 reach the layout view and the new colourings.
   void shortcutsSwitchViewAndColouring() {
     ps::gui::MainWindow window;
