@@ -38,6 +38,9 @@ LayoutController::LayoutController(QObject* parent)
   });
   connect(metrics_job_, &MetricsJob::finished, this, [this](const StreamMetrics& metrics) {
     metrics_ = metrics;
+    const std::vector<StreamIndex>& original = metrics_job_->originalOfStream();
+    stream_of_mesh_.assign(original.size(), 0);
+    for (std::size_t s = 0; s < original.size(); ++s) stream_of_mesh_[original[s]] = StreamIndex(s);
     emit metricsReady(metrics);
   });
 }
@@ -55,6 +58,7 @@ void LayoutController::setMesh(std::shared_ptr<const IndexedMesh> mesh) {
   mesh_ = std::move(mesh);
   image_ = QImage();
   metrics_.reset();
+  stream_of_mesh_.clear();
   hovered_ = selected_ = {0, 0};
   LayoutRange range = fullRange();
   if (requested_faces_) {
@@ -73,6 +77,20 @@ void LayoutController::setMesh(std::shared_ptr<const IndexedMesh> mesh) {
   range_ = {};
   setRange(range);
   remeasure();
+}
+
+void LayoutController::setOrder(LayoutOrder order) {
+  if (order == order_) return;
+  order_ = order;
+  image_ = QImage();  // the old image's rows mean other vertices
+  emit orderChanged(order_);
+  scheduleRender();
+}
+
+std::optional<std::uint64_t> LayoutController::rowOfVertex(std::uint64_t v) const {
+  if (order_ == LayoutOrder::stored) return v;
+  if (v >= stream_of_mesh_.size()) return std::nullopt;
+  return stream_of_mesh_[v];
 }
 
 void LayoutController::remeasure() {
@@ -131,12 +149,14 @@ void LayoutController::reveal(std::uint64_t face) {
     range.face_begin = face > n / 2 ? face - n / 2 : 0;
     range.face_end = range.face_begin + n;
   }
-  const auto corners = mesh_->face(face);
-  const bool row_shown = std::any_of(corners.begin(), corners.end(), [&](IndexedMesh::Index v) {
-    return v >= range.vertex_begin && v < range.vertex_end;
+  std::vector<std::uint64_t> rows;
+  for (const IndexedMesh::Index v : mesh_->face(face))
+    if (const std::optional<std::uint64_t> row = rowOfVertex(v)) rows.push_back(*row);
+  const bool row_shown = std::any_of(rows.begin(), rows.end(), [&](std::uint64_t row) {
+    return row >= range.vertex_begin && row < range.vertex_end;
   });
-  if (!row_shown && !corners.empty()) {
-    const std::uint64_t n = range.vertices(), v = *std::min_element(corners.begin(), corners.end());
+  if (!row_shown && !rows.empty()) {
+    const std::uint64_t n = range.vertices(), v = *std::min_element(rows.begin(), rows.end());
     range.vertex_begin = v > n / 2 ? v - n / 2 : 0;
     range.vertex_end = range.vertex_begin + n;
   }
@@ -167,7 +187,7 @@ void LayoutController::render() {
     emit imageChanged(true);
     return;
   }
-  render_job_->start(mesh_, range_, size_);
+  render_job_->start(mesh_, range_, size_, order_);
 }
 
 void LayoutController::setHovered(FaceSpan faces) {

@@ -45,6 +45,13 @@ class LayoutController : public QObject {
   // are the mesh's counts. Applied by setMesh, clamped to the mesh.
   void setRequestedRange(std::optional<FaceSpan> faces, std::optional<FaceSpan> vertices);
 
+  // The rows' vertex order (kept across meshes); changing it re-renders.
+  void setOrder(LayoutOrder order);
+  LayoutOrder order() const { return order_; }
+  // The row of mesh vertex v in the current order (as stored: v; compact: its stream index,
+  // known once the metrics pass, which streams the compact order, is done).
+  std::optional<std::uint64_t> rowOfVertex(std::uint64_t v) const;
+
   LayoutRange fullRange() const;
   const LayoutRange& range() const { return range_; }
   // Clamped to the mesh (at least one element each way); re-renders.
@@ -92,6 +99,7 @@ class LayoutController : public QObject {
   void hoveredChanged(ps::gui::FaceSpan faces);
   void selectedChanged(ps::gui::FaceSpan faces);
   void metricsReady(const ps::StreamMetrics& metrics);
+  void orderChanged(ps::gui::LayoutOrder order);
 
  private:
   void scheduleRender();
@@ -99,6 +107,8 @@ class LayoutController : public QObject {
 
   std::shared_ptr<const IndexedMesh> mesh_;
   LayoutRange range_;
+  LayoutOrder order_ = LayoutOrder::stored;
+  std::vector<StreamIndex> stream_of_mesh_;  // compact order: per mesh vertex, its stream index
   QSize size_;
   QImage image_;
   LayoutRange image_range_;
@@ -114,3 +124,4 @@ class LayoutController : public QObject {
 }  // namespace ps::gui
 
 Q_DECLARE_METATYPE(ps::gui::FaceSpan)
+Q_DECLARE_METATYPE(ps::gui::LayoutOrder)

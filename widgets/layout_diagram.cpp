@@ -51,6 +51,8 @@ LayoutDiagram::LayoutDiagram(LayoutController* controller, QWidget* parent)
   connect(controller_, &LayoutController::hoveredChanged, this, qOverload<>(&QWidget::update));
   connect(controller_, &LayoutController::selectedChanged, this, qOverload<>(&QWidget::update));
   connect(controller_, &LayoutController::meshChanged, this, qOverload<>(&QWidget::update));
+  connect(controller_, &LayoutController::orderChanged, this, qOverload<>(&QWidget::update));
+  connect(controller_, &LayoutController::metricsReady, this, qOverload<>(&QWidget::update));  // compact rows known
 }
 
 QRect LayoutDiagram::plotRect() const {
@@ -136,7 +138,8 @@ void LayoutDiagram::drawMarks(QPainter& painter, const QRect& plot, const Layout
     row_colour.setAlpha(110);
     const int x = columnOf(selected.first);
     for (const IndexedMesh::Index v : mesh->face(selected.first)) {
-      const int y = rowOf(v);
+      const std::optional<std::uint64_t> row = controller_->rowOfVertex(v);
+      const int y = row ? rowOf(*row) : -1;
       if (y < 0) continue;
       painter.fillRect(QRect(plot.left(), y - 1, plot.width(), 3), row_colour);
       if (x >= 0) {
@@ -183,7 +186,8 @@ void LayoutDiagram::drawAxes(QPainter& painter, const QRect& plot, const LayoutR
   painter.translate(metrics.height() - metrics.descent(), plot.center().y());
   painter.rotate(-90);
   painter.drawText(QRect(-plot.height() / 2, -metrics.ascent(), plot.height(), metrics.height()), Qt::AlignHCenter,
-                   tr("vertex index (%1 to %2 of %3)")
+                   (controller_->order() == LayoutOrder::compact ? tr("compact vertex (%1 to %2 of %3)")
+                                                                 : tr("vertex index (%1 to %2 of %3)"))
                        .arg(range.vertex_begin)
                        .arg(range.vertex_end == 0 ? 0 : range.vertex_end - 1)
                        .arg(controller_->fullRange().vertex_end));

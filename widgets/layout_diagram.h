@@ -30,10 +30,10 @@ class LayoutDiagram : public QWidget {
 
   // Where the image is drawn, in widget coordinates (the controller renders at its size).
   QRect plotRect() const;
-  // The widget's x of the centre of face f's column, and y of vertex v's row (nullopt-like -1
-  // when outside the range shown).
+  // The widget's x of the centre of face f's column, and y of row r (the vertex with index r in
+  // the controller's order), -1 when outside the range shown.
   int columnOf(std::uint64_t face) const;
-  int rowOf(std::uint64_t vertex) const;
+  int rowOf(std::uint64_t row) const;
 
   QSize sizeHint() const override { return {460, 380}; }
   QSize minimumSizeHint() const override { return {200, 160}; }

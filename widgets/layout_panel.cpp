@@ -1,5 +1,6 @@
 #include "widgets/layout_panel.h"
 
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -19,7 +20,12 @@ LayoutPanel::LayoutPanel(LayoutController* controller, QWidget* parent)
       metrics_(new MetricsPanel(controller->metricsJob(), this)),
       range_(new QLabel(this)),
       message_(new QLabel(this)),
-      reset_(new QPushButton(tr("Show All"), this)) {
+      reset_(new QPushButton(tr("Show All"), this)),
+      order_(new QComboBox(this)) {
+  order_->addItem(tr("as stored"), int(LayoutOrder::stored));
+  order_->addItem(tr("first use (compact)"), int(LayoutOrder::compact));
+  order_->setToolTip(tr("The rows' vertex order: the mesh's own, or its compact pre-order stream's (vertices renumbered "
+                        "by first use: the stream the metrics measure)"));
   reset_->setToolTip(tr("Show every face and vertex (double click or 0 in the diagram)"));
   // The range line grows with the hover and selection: it must never widen the dock (a wider
   // diagram is a new render).
@@ -30,6 +36,7 @@ LayoutPanel::LayoutPanel(LayoutController* controller, QWidget* parent)
   auto* top = new QHBoxLayout;
   top->setContentsMargins(0, 0, 0, 0);
   top->addWidget(range_, 1);
+  top->addWidget(order_);
   top->addWidget(reset_);
   auto* diagram_box = new QWidget(this);
   auto* diagram_layout = new QVBoxLayout(diagram_box);
@@ -48,6 +55,10 @@ LayoutPanel::LayoutPanel(LayoutController* controller, QWidget* parent)
   layout->addWidget(splitter);
 
   connect(reset_, &QPushButton::clicked, controller_, &LayoutController::resetRange);
+  connect(order_, qOverload<int>(&QComboBox::activated), this,
+          [this](int index) { controller_->setOrder(LayoutOrder(order_->itemData(index).toInt())); });
+  connect(controller_, &LayoutController::orderChanged, this,
+          [this](LayoutOrder order) { order_->setCurrentIndex(order_->findData(int(order))); });
   connect(controller_, &LayoutController::rangeChanged, this, &LayoutPanel::showRange);
   connect(controller_, &LayoutController::selectedChanged, this, &LayoutPanel::showRange);
   connect(controller_, &LayoutController::hoveredChanged, this, &LayoutPanel::showRange);

@@ -4,6 +4,7 @@
 
 #include <QWidget>
 
+class QComboBox;
 class QLabel;
 class QPushButton;
 class QSplitter;
@@ -24,6 +25,7 @@ class LayoutPanel : public QWidget {
   MetricsPanel* metrics() const { return metrics_; }
   QLabel* rangeLabel() const { return range_; }
   QLabel* messageLabel() const { return message_; }
+  QComboBox* orderBox() const { return order_; }
 
  private:
   void showRange();
@@ -34,6 +36,7 @@ class LayoutPanel : public QWidget {
   QLabel* range_;
   QLabel* message_;
   QPushButton* reset_;
+  QComboBox* order_;
 };
 
 }  // namespace ps::gui

@@ -10,6 +10,11 @@
 
 namespace ps::gui {
 
+// Which vertex order the rows follow: the mesh's own (as stored: row v is mesh vertex v, what
+// `polystream layout` draws by default) or its compact pre-order stream's (vertices renumbered
+// by first use, `polystream layout --order compact`, the stream `polystream metrics` measures).
+enum class LayoutOrder : std::uint8_t { stored, compact };
+
 struct LayoutRange {
   std::uint64_t face_begin = 0, face_end = 0;      // faces [face_begin, face_end) along x
   std::uint64_t vertex_begin = 0, vertex_end = 0;  // vertices [vertex_begin, vertex_end) along y

@@ -8,7 +8,8 @@
 
 namespace ps::gui {
 
-QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, StreamProgress* progress) {
+QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, StreamProgress* progress,
+                     LayoutOrder order) {
   LayoutOptions options;
   options.width = std::uint32_t(std::max(size.width(), 1));
   options.height = std::uint32_t(std::max(size.height(), 1));
@@ -17,11 +18,17 @@ QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize si
   options.vertex_begin = range.vertex_begin;
   options.vertex_end = range.vertex_end;
   LayoutRaster raster(options);
+  const auto stream = [&mesh, order](StreamSink& sink) {
+    if (order == LayoutOrder::compact)
+      stream_indexed_mesh(mesh, sink);
+    else
+      stream_indexed_mesh_as_stored(mesh, sink);
+  };
   if (progress != nullptr) {
     CancellableStream cancellable(raster, *progress);
-    stream_indexed_mesh_as_stored(mesh, cancellable);
+    stream(cancellable);
   } else {
-    stream_indexed_mesh_as_stored(mesh, raster);
+    stream(raster);
   }
   const RgbaImage pixels = raster.image();
   QImage image(int(pixels.width), int(pixels.height), QImage::Format_RGBA8888);
@@ -46,17 +53,17 @@ void LayoutRenderJob::cancel() {
   progress_.reset();
 }
 
-void LayoutRenderJob::start(std::shared_ptr<const IndexedMesh> mesh, const LayoutRange& range, QSize size) {
+void LayoutRenderJob::start(std::shared_ptr<const IndexedMesh> mesh, const LayoutRange& range, QSize size, LayoutOrder order) {
   cancel();
   progress_ = std::make_shared<StreamProgress>();
   const unsigned generation = generation_;
   // The stale render, if any, keeps its own progress (now cancelled) and mesh until it stops.
-  watcher_.setFuture(QtConcurrent::run([mesh = std::move(mesh), range, size, progress = progress_, generation] {
+  watcher_.setFuture(QtConcurrent::run([mesh = std::move(mesh), range, size, progress = progress_, generation, order] {
     Outcome outcome;
     outcome.range = range;
     outcome.generation = generation;
     try {
-      outcome.image = render_layout(*mesh, range, size, progress.get());
+      outcome.image = render_layout(*mesh, range, size, progress.get(), order);
     } catch (const StreamCancelled&) {
       outcome.cancelled = true;
     } catch (const std::bad_alloc&) {

@@ -21,7 +21,8 @@ namespace ps::gui {
 
 // The diagram of `range` at `size` (blocking; what the job runs). Throws StreamCancelled when
 // progress->cancel is set, ps::Error as LayoutRaster does.
-QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, StreamProgress* progress = nullptr);
+QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, StreamProgress* progress = nullptr,
+                     LayoutOrder order = LayoutOrder::stored);
 
 class LayoutRenderJob : public QObject {
   Q_OBJECT
@@ -29,7 +30,8 @@ class LayoutRenderJob : public QObject {
   explicit LayoutRenderJob(QObject* parent = nullptr);
   ~LayoutRenderJob() override;  // cancels and waits for the running render
 
-  void start(std::shared_ptr<const IndexedMesh> mesh, const LayoutRange& range, QSize size);
+  void start(std::shared_ptr<const IndexedMesh> mesh, const LayoutRange& range, QSize size,
+             LayoutOrder order = LayoutOrder::stored);
   void cancel();
   bool isRunning() const { return watcher_.isRunning(); }
 

@@ -7,12 +7,14 @@
 
 namespace ps::gui {
 
-StreamMetrics measure_layout(const IndexedMesh& mesh, StreamProgress* progress) {
-  if (progress == nullptr) return measure_indexed_layout(mesh);
+StreamMetrics measure_layout(const IndexedMesh& mesh, StreamProgress* progress,
+                             std::vector<StreamIndex>* original_of_stream) {
+  if (progress == nullptr && original_of_stream == nullptr) return measure_indexed_layout(mesh);
   // measure_indexed_layout's pass, with the cancel check in between.
   StreamMetricsSink sink;
-  CancellableStream cancellable(sink, *progress);
-  stream_indexed_mesh(mesh, cancellable);
+  StreamProgress never;
+  CancellableStream cancellable(sink, progress != nullptr ? *progress : never);
+  stream_indexed_mesh(mesh, cancellable, original_of_stream);
   return sink.metrics();
 }
 
@@ -52,7 +54,7 @@ void MetricsJob::start(std::shared_ptr<const IndexedMesh> mesh) {
     Outcome outcome;
     outcome.generation = generation;
     try {
-      outcome.metrics = measure_layout(*mesh, progress.get());
+      outcome.metrics = measure_layout(*mesh, progress.get(), &outcome.original_of_stream);
     } catch (const StreamCancelled&) {
       outcome.cancelled = true;
     } catch (const std::bad_alloc&) {
@@ -68,8 +70,9 @@ void MetricsJob::start(std::shared_ptr<const IndexedMesh> mesh) {
 }
 
 void MetricsJob::deliver() {
-  const Outcome outcome = watcher_.result();
+  Outcome outcome = watcher_.result();
   if (outcome.generation != generation_ || outcome.cancelled) return;
+  original_of_stream_ = std::move(outcome.original_of_stream);
   poll_.stop();
   running_ = false;
   progress_.reset();

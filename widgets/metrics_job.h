@@ -19,7 +19,9 @@ namespace ps::gui {
 
 // The metrics as the job computes them (blocking): measure_indexed_layout through a
 // CancellableStream. Throws StreamCancelled when progress->cancel is set.
-StreamMetrics measure_layout(const IndexedMesh& mesh, StreamProgress* progress = nullptr);
+// `original_of_stream`, when given, receives the stream's vertex order (stream_indexed_mesh's).
+StreamMetrics measure_layout(const IndexedMesh& mesh, StreamProgress* progress = nullptr,
+                             std::vector<StreamIndex>* original_of_stream = nullptr);
 
 class MetricsJob : public QObject {
   Q_OBJECT
@@ -30,6 +32,8 @@ class MetricsJob : public QObject {
   void start(std::shared_ptr<const IndexedMesh> mesh);
   void cancel();
   bool isRunning() const { return running_; }
+  // For each stream vertex of the last finished pass, its mesh vertex (the compact order).
+  const std::vector<StreamIndex>& originalOfStream() const { return original_of_stream_; }
 
  signals:
   void started();
@@ -42,6 +46,7 @@ class MetricsJob : public QObject {
  private:
   struct Outcome {
     StreamMetrics metrics;
+    std::vector<StreamIndex> original_of_stream;
     QString error;
     bool cancelled = false;
     unsigned generation = 0;
@@ -52,6 +57,7 @@ class MetricsJob : public QObject {
   QTimer poll_;
   std::shared_ptr<StreamProgress> progress_;
   std::uint64_t faces_ = 0;
+  std::vector<StreamIndex> original_of_stream_;
   unsigned generation_ = 0;
   bool running_ = false;
 };

@@ -1,5 +1,5 @@
 // polystream-gui [FILE] [--view mesh|traversal|layout] [--coder C] [--focus F] [--direction D]
-//                [--step K] [--faces B:E] [--vertices B:E]
+//                [--step K] [--faces B:E] [--vertices B:E] [--order stored|compact]
 //                [--colouring degree|order|uniform|vertex-order|vertex-span] [--screenshot OUT.png] [--size WxH]
 //
 // Opens FILE (by default a teaching mesh shipped in resources/meshes) in the main window, in
@@ -113,8 +113,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption vertices_option(QStringLiteral("vertices"),
                                            QStringLiteral("Layout view: show vertices B to E-1 (B: for the rest)."),
                                            QStringLiteral("B:E"));
+  const QCommandLineOption order_option(QStringLiteral("order"),
+                                        QStringLiteral("Layout view: rows in the vertex order as stored (default) or compact (first use)."),
+                                        QStringLiteral("O"), QStringLiteral("stored"));
   for (const QCommandLineOption* option : {&screenshot_option, &size_option, &colouring_option, &view_option, &coder_option,
-                                           &focus_option, &direction_option, &step_option, &faces_option, &vertices_option})
+                                           &focus_option, &direction_option, &step_option, &faces_option, &vertices_option,
+                                           &order_option})
     parser.addOption(*option);
   parser.process(app);
 
@@ -188,6 +192,13 @@ int main(int argc, char** argv) {
   window.setColouring(*colouring);
   window.traversal()->setSettings(settings);
   window.layout()->controller()->setRequestedRange(faces, vertices);
+  const QString order = parser.value(order_option);
+  if (order != QLatin1String("stored") && order != QLatin1String("compact")) {
+    fail(QStringLiteral("--order: expected stored or compact, got \"%1\"").arg(order));
+    return 1;
+  }
+  window.layout()->controller()->setOrder(order == QLatin1String("compact") ? ps::gui::LayoutOrder::compact
+                                                                            : ps::gui::LayoutOrder::stored);
   window.setView(*view);
   bool stepped = false;
   // The requested step once the first run is there (interactive too).

@@ -435,6 +435,36 @@ class LayoutViewTest : public QObject {
     QCOMPARE(controller.range(), (LayoutRange{0, mesh->face_count(), 9000, 9500}));
   }
 
+  // Rows in the compact order: the image is core/stream's raster of the compact pre-order
+  // stream, and a picked face's rows are its vertices' stream indices (known after the
+  // metrics pass, which streams that order).
+  void compactOrderRows() {
+    auto shuffled = std::make_shared<ps::IndexedMesh>(*grid(40, 30));
+    const std::uint32_t vertices = std::uint32_t(shuffled->vertex_count());  // 41 * 31 = 1271, prime to 97
+    for (auto& v : shuffled->face_vertices) v = std::uint32_t(std::uint64_t(v) * 97 % vertices);
+    ps::gui::LayoutController controller;
+    controller.setImageSize(QSize(200, 150));
+    QSignalSpy measured(&controller, &ps::gui::LayoutController::metricsReady);
+    controller.setMesh(shuffled);
+    QVERIFY(wait_current(controller));
+    QCOMPARE(controller.rowOfVertex(17), std::optional<std::uint64_t>(17));
+    controller.setOrder(ps::gui::LayoutOrder::compact);
+    QVERIFY(!controller.isCurrent());
+    QVERIFY(wait_current(controller));
+    ps::LayoutOptions options;
+    options.width = 200;
+    options.height = 150;
+    ps::LayoutRaster compact(options);
+    std::vector<ps::StreamIndex> original;
+    ps::stream_indexed_mesh(*shuffled, compact, &original);
+    const ps::RgbaImage pixels = compact.image();
+    const QImage expected = QImage(pixels.pixels.data(), 200, 150, 800, QImage::Format_RGBA8888).copy();
+    QCOMPARE(controller.image(), expected);
+    QVERIFY(controller.image() != raster(*shuffled, controller.fullRange(), QSize(200, 150)));
+    QVERIFY(measured.count() == 1 || measured.wait(30000));
+    for (std::size_t s2 = 0; s2 < original.size(); ++s2) QCOMPARE(controller.rowOfVertex(original[s2]), std::optional<std::uint64_t>(s2));
+  }
+
   // The diagram widget's wheel, drag and rubber band drive the range.
   void diagramMouseZoomsAndPans() {
     ps::gui::LayoutController controller;
