@@ -620,6 +620,11 @@ class LayoutViewTest : public QObject {
     QVERIFY(gui.waitForFinished(60000));
     QCOMPARE(gui.exitCode(), 1);
     QVERIFY(QString::fromUtf8(gui.readAllStandardError()).contains(QStringLiteral("vertex-span")));
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY), {teaching("teaching-cube.obj"), QStringLiteral("--view"), QStringLiteral("layout"),
+                                                       QStringLiteral("--order"), QStringLiteral("random"), QStringLiteral("--screenshot"), out});
+    QVERIFY(gui.waitForFinished(60000));
+    QCOMPARE(gui.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(gui.readAllStandardError()).contains(QStringLiteral("--order: expected stored or compact, got \"random\"")));
   }
 
   // Out of the layout view, a new mesh replaces the old one at once (nothing keeps the old
