@@ -2,7 +2,8 @@
 
 #include <QtConcurrent>
 
-#include <cstring>
+#include "widgets/layout_measure.h"
+
 #include <exception>
 #include <new>
 
@@ -30,11 +31,7 @@ QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize si
   } else {
     stream(raster);
   }
-  const RgbaImage pixels = raster.image();
-  QImage image(int(pixels.width), int(pixels.height), QImage::Format_RGBA8888);
-  for (std::uint32_t y = 0; y < pixels.height; ++y)
-    std::memcpy(image.scanLine(int(y)), pixels.pixels.data() + std::size_t(y) * pixels.width * 4, std::size_t(pixels.width) * 4);
-  return image;
+  return to_qimage(raster.image());
 }
 
 LayoutRenderJob::LayoutRenderJob(QObject* parent) : QObject(parent) {

@@ -45,15 +45,18 @@ QString count(std::size_t n) { return QLocale(QLocale::English).toString(qulongl
 
 QString inspector_view_name(InspectorView view) {
   switch (view) {
+    case InspectorView::mesh: return QStringLiteral("mesh");
     case InspectorView::traversal: return QStringLiteral("traversal");
+    case InspectorView::reorder: return QStringLiteral("reorder");
+    case InspectorView::compression: return QStringLiteral("compression");
     case InspectorView::layout: return QStringLiteral("layout");
-    case InspectorView::mesh: break;
   }
   return QStringLiteral("mesh");
 }
 
 std::optional<InspectorView> inspector_view_from_name(const QString& name) {
-  for (const InspectorView view : {InspectorView::mesh, InspectorView::traversal, InspectorView::layout})
+  for (const InspectorView view : {InspectorView::mesh, InspectorView::traversal, InspectorView::reorder,
+                                   InspectorView::compression, InspectorView::layout})
     if (name == inspector_view_name(view)) return view;
   return std::nullopt;
 }
@@ -83,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent)
   traversal_dock_->hide();
   resizeDocks({stats_dock_, traversal_dock_, layout_->dock()}, {330, 420, 500}, Qt::Horizontal);
   setAcceptDrops(true);
+  createInspectorDocks();
   createActions();
 
   connect(loader_, &MeshLoader::started, this, &MainWindow::onStarted);
@@ -129,6 +133,8 @@ void MainWindow::createActions() {
   reload_action_->setShortcut(QKeySequence::Refresh);
   reload_action_->setEnabled(false);
   file->addSeparator();
+  QMenu* inspector_view_menu = new QMenu(this);  // filled below, after the View menu's own entries
+  createInspectorActions(file, inspector_view_menu);
   QAction* screenshot = file->addAction(tr("Save &Screenshot..."), this, &MainWindow::chooseScreenshotFile);
   screenshot->setShortcut(Qt::Key_F12);
   file->addSeparator();
@@ -188,7 +194,9 @@ void MainWindow::createActions() {
     int key;
   } kViews[] = {{QT_TR_NOOP("&Mesh View"), InspectorView::mesh, int(Qt::CTRL) | int(Qt::Key_1)},
                 {QT_TR_NOOP("&Traversal View"), InspectorView::traversal, int(Qt::CTRL) | int(Qt::Key_2)},
-                {QT_TR_NOOP("&Layout View"), InspectorView::layout, int(Qt::CTRL) | int(Qt::Key_3)}};
+                {QT_TR_NOOP("&Layout View"), InspectorView::layout, int(Qt::CTRL) | int(Qt::Key_3)},
+                {QT_TR_NOOP("Re&order View"), InspectorView::reorder, int(Qt::CTRL) | int(Qt::Key_4)},
+                {QT_TR_NOOP("&Compression View"), InspectorView::compression, int(Qt::CTRL) | int(Qt::Key_5)}};
   for (const auto& entry : kViews) {
     QAction* action = view->addAction(tr(entry.text));
     action->setCheckable(true);
@@ -198,6 +206,8 @@ void MainWindow::createActions() {
     view_group_->addAction(action);
     connect(action, &QAction::triggered, this, [this, v = entry.view] { setView(v); });
   }
+
+  view->addActions(inspector_view_menu->actions());
 
   traversal_menu_ = menuBar()->addMenu(tr("&Traversal"));
   traversal_menu_->addActions(traversal_panel_->shortcutActions());
@@ -241,6 +251,7 @@ void MainWindow::showMesh(std::shared_ptr<const IndexedMesh> mesh, const QString
   showEdgesFor(*mesh);
   statistics_->start(mesh);
   view_->setMesh(mesh);
+  history_.clear();
   meshChanged(std::move(mesh), name, nullptr);
   current_file_.clear();
   shown_name_ = name;
@@ -273,6 +284,7 @@ void MainWindow::meshChanged(std::shared_ptr<const IndexedMesh> mesh, const QStr
   layout_->setMesh(shown_mesh_);
   // The traversal runs when it is looked at: now, or when the view is switched to.
   if (view_mode_ == InspectorView::traversal) traversal_->setMesh(shown_mesh_, shown_mesh_name_, shown_coded_);
+  showInspectorDocks();
 }
 
 void MainWindow::setView(InspectorView view) {
@@ -299,7 +311,11 @@ void MainWindow::setView(InspectorView view) {
     } else {
       showTraversalPosition();
     }
-  } else if (previous == InspectorView::traversal) {
+  } else {
+    if (previous != InspectorView::traversal) {  // between mesh-coloured views: nothing to restore
+      mesh_colouring_ = view_->colouring();
+      mesh_borders_ = view_->bordersVisible();
+    }
     traversal_->setPlaying(false);
     scene_->setVisible(false);
     traversal_dock_->hide();
@@ -310,11 +326,11 @@ void MainWindow::setView(InspectorView view) {
     view_->refresh();
   }
   // The layout view has its own dock instead of the statistics, over the mesh colourings.
-  stats_dock_->setVisible(view == InspectorView::mesh);
+  if (view == InspectorView::layout) stats_dock_->hide();
   layout_->setActive(view == InspectorView::layout);
-  const FaceColouring shown_colouring = traversal ? mesh_colouring_ : view_->colouring();
   for (QAction* action : colouring_group_->actions())
-    if (action->data().toInt() == int(shown_colouring)) action->setChecked(!traversal);
+    if (action->data().toInt() == int(mesh_colouring_)) action->setChecked(!traversal);
+  showInspectorDocks();
 }
 
 void MainWindow::onTraversalReady() {
@@ -436,6 +452,7 @@ void MainWindow::onLoaded(const LoadedModel& model) {
   showEdgesFor(*model.mesh);
   statistics_->start(model.mesh);
   view_->setMesh(model.mesh, model.geometry);
+  history_.clear();
   meshChanged(model.mesh, QFileInfo(model.path).fileName(), model.coded);
   current_file_ = model.path;
   shown_name_ = QFileInfo(model.path).fileName();

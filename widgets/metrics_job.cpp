@@ -7,7 +7,7 @@
 
 namespace ps::gui {
 
-StreamMetrics measure_layout(const IndexedMesh& mesh, StreamProgress* progress,
+StreamMetrics measure_stream_layout(const IndexedMesh& mesh, StreamProgress* progress,
                              std::vector<StreamIndex>* original_of_stream) {
   if (progress == nullptr && original_of_stream == nullptr) return measure_indexed_layout(mesh);
   // measure_indexed_layout's pass, with the cancel check in between.
@@ -54,7 +54,7 @@ void MetricsJob::start(std::shared_ptr<const IndexedMesh> mesh) {
     Outcome outcome;
     outcome.generation = generation;
     try {
-      outcome.metrics = measure_layout(*mesh, progress.get(), &outcome.original_of_stream);
+      outcome.metrics = measure_stream_layout(*mesh, progress.get(), &outcome.original_of_stream);
     } catch (const StreamCancelled&) {
       outcome.cancelled = true;
     } catch (const std::bad_alloc&) {

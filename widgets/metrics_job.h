@@ -20,7 +20,7 @@ namespace ps::gui {
 // The metrics as the job computes them (blocking): measure_indexed_layout through a
 // CancellableStream. Throws StreamCancelled when progress->cancel is set.
 // `original_of_stream`, when given, receives the stream's vertex order (stream_indexed_mesh's).
-StreamMetrics measure_layout(const IndexedMesh& mesh, StreamProgress* progress = nullptr,
+StreamMetrics measure_stream_layout(const IndexedMesh& mesh, StreamProgress* progress = nullptr,
                              std::vector<StreamIndex>* original_of_stream = nullptr);
 
 class MetricsJob : public QObject {

@@ -28,8 +28,8 @@ QString bucket_label(std::size_t k) {
 
 }  // namespace
 
-std::vector<MetricRow> metric_rows(const StreamMetrics& m) {
-  std::vector<MetricRow> rows = {
+std::vector<StreamMetricRow> stream_metric_rows(const StreamMetrics& m) {
+  std::vector<StreamMetricRow> rows = {
       {QStringLiteral("vertices"), QStringLiteral("vertices"), number(m.vertices)},
       {QStringLiteral("faces"), QStringLiteral("faces"), number(m.faces)},
       {QStringLiteral("order"), QStringLiteral("order"), QString::fromUtf8(stream_order_name(m.order).data(), int(stream_order_name(m.order).size()))},
@@ -134,7 +134,7 @@ void MetricsPanel::clear() {
 }
 
 void MetricsPanel::setMetrics(const StreamMetrics& metrics) {
-  const std::vector<MetricRow> rows = metric_rows(metrics);
+  const std::vector<StreamMetricRow> rows = stream_metric_rows(metrics);
   table_->setRowCount(int(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i) {
     auto* label = new QTableWidgetItem(rows[i].label);

@@ -24,12 +24,12 @@ namespace ps::gui {
 class MetricsJob;
 class WidthPlot;
 
-struct MetricRow {
+struct StreamMetricRow {
   QString key;    // as in `polystream metrics --json`; "lifetime_histogram[k]" for bucket k
   QString label;  // what the table shows
   QString value;  // the value as text
 };
-std::vector<MetricRow> metric_rows(const StreamMetrics& metrics);
+std::vector<StreamMetricRow> stream_metric_rows(const StreamMetrics& metrics);
 
 class MetricsPanel : public QWidget {
   Q_OBJECT

@@ -19,7 +19,6 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <cstring>
 #include <memory>
 
 #include "core/io/io.h"
@@ -28,6 +27,7 @@
 #include "widgets/layout_controller.h"
 #include "widgets/layout_diagram.h"
 #include "widgets/layout_inspector.h"
+#include "widgets/layout_measure.h"
 #include "widgets/layout_panel.h"
 #include "widgets/layout_render_job.h"
 #include "widgets/layout_scene.h"
@@ -37,10 +37,14 @@
 #include "widgets/metrics_job.h"
 #include "widgets/metrics_panel.h"
 #include "widgets/width_plot.h"
+#include "tests/gui/render_compare.h"
 
 using ps::gui::FaceSpan;
 using ps::gui::LayoutRange;
 using ps::gui::Rgb;
+
+using ps::gui::testing::differing_fraction;
+using ps::gui::testing::save_for_inspection;
 
 namespace {
 
@@ -82,11 +86,7 @@ QImage raster(const ps::IndexedMesh& mesh, const LayoutRange& range, QSize size)
   options.vertex_end = range.vertex_end;
   ps::LayoutRaster raster(options);
   ps::stream_indexed_mesh_as_stored(mesh, raster);
-  const ps::RgbaImage pixels = raster.image();
-  QImage image(int(pixels.width), int(pixels.height), QImage::Format_RGBA8888);
-  for (std::uint32_t y = 0; y < pixels.height; ++y)
-    std::memcpy(image.scanLine(int(y)), pixels.pixels.data() + std::size_t(y) * pixels.width * 4, std::size_t(pixels.width) * 4);
-  return image;
+  return ps::gui::to_qimage(raster.image());
 }
 
 bool wait_current(ps::gui::LayoutController& controller) {
@@ -96,37 +96,8 @@ bool wait_current(ps::gui::LayoutController& controller) {
   return controller.isCurrent();
 }
 
-// As the traversal test compares renders: a pixel matches when one at most a pixel away has
-// every channel within the tolerance; the larger unmatched share of the two directions.
-double one_way(const QImage& a, const QImage& b, int tolerance) {
-  std::size_t differing = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      const QRgb p = a.pixel(x, y);
-      bool matched = false;
-      for (int dy = -1; dy <= 1 && !matched; ++dy)
-        for (int dx = -1; dx <= 1 && !matched; ++dx) {
-          const int u = x + dx, v = y + dy;
-          if (u < 0 || v < 0 || u >= b.width() || v >= b.height()) continue;
-          const QRgb q = b.pixel(u, v);
-          matched = std::abs(qRed(p) - qRed(q)) <= tolerance && std::abs(qGreen(p) - qGreen(q)) <= tolerance &&
-                    std::abs(qBlue(p) - qBlue(q)) <= tolerance;
-        }
-      if (!matched) ++differing;
-    }
-  return double(differing) / double(a.width() * a.height());
-}
-double differing_fraction(const QImage& a, const QImage& b, int tolerance) {
-  if (a.size() != b.size() || a.isNull()) return 1.0;
-  return std::max(one_way(a, b, tolerance), one_way(b, a, tolerance));
-}
 constexpr int kPixelTolerance = 24;
 constexpr double kMaxDifferingFraction = 0.01;
-
-void save_for_inspection(const QImage& image, const QString& name) {
-  const QString dir = qEnvironmentVariable("POLYSTREAM_SCREENSHOT_DIR");
-  if (!dir.isEmpty()) image.save(dir + QLatin1Char('/') + name);
-}
 
 // The named state of the baseline: the torus, faces 10:30, vertices 5:35, face 20 selected,
 // the diagram's plot (the raster and the marks: no text, so no fonts) at a fixed size.
@@ -457,9 +428,7 @@ class LayoutViewTest : public QObject {
     ps::LayoutRaster compact(options);
     std::vector<ps::StreamIndex> original;
     ps::stream_indexed_mesh(*shuffled, compact, &original);
-    const ps::RgbaImage pixels = compact.image();
-    const QImage expected = QImage(pixels.pixels.data(), 200, 150, 800, QImage::Format_RGBA8888).copy();
-    QCOMPARE(controller.image(), expected);
+    QCOMPARE(controller.image(), ps::gui::to_qimage(compact.image()));
     QVERIFY(controller.image() != raster(*shuffled, controller.fullRange(), QSize(200, 150)));
     QVERIFY(measured.count() == 1 || measured.wait(30000));
     for (std::size_t s2 = 0; s2 < original.size(); ++s2) QCOMPARE(controller.rowOfVertex(original[s2]), std::optional<std::uint64_t>(s2));
