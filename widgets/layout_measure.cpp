@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "widgets/layout_render_job.h"
+
 namespace ps::gui {
 
 QImage to_qimage(const RgbaImage& image) {
@@ -12,12 +14,8 @@ QImage to_qimage(const RgbaImage& image) {
 }
 
 QImage layout_diagram(const IndexedMesh& mesh, QSize size) {
-  LayoutOptions options;
-  options.width = std::uint32_t(std::clamp(size.width(), 1, 4096));
-  options.height = std::uint32_t(std::clamp(size.height(), 1, 4096));
-  LayoutRaster raster(options);
-  stream_indexed_mesh_as_stored(mesh, raster);
-  return to_qimage(raster.image());
+  return render_layout(mesh, {0, mesh.face_count(), 0, mesh.vertex_count()},
+                       QSize(std::clamp(size.width(), 1, 4096), std::clamp(size.height(), 1, 4096)));
 }
 
 LayoutMeasurement measure_layout(const IndexedMesh& mesh, QSize diagram_size) {

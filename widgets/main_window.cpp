@@ -22,6 +22,7 @@
 #include <QToolBar>
 #include <vtkGenericOpenGLRenderWindow.h>
 
+#include "widgets/layout_inspector.h"
 #include "widgets/mesh_view.h"
 #include "widgets/statistics_job.h"
 #include "widgets/stats_panel.h"
@@ -48,13 +49,14 @@ QString inspector_view_name(InspectorView view) {
     case InspectorView::traversal: return QStringLiteral("traversal");
     case InspectorView::reorder: return QStringLiteral("reorder");
     case InspectorView::compression: return QStringLiteral("compression");
+    case InspectorView::layout: return QStringLiteral("layout");
   }
   return QStringLiteral("mesh");
 }
 
 std::optional<InspectorView> inspector_view_from_name(const QString& name) {
   for (const InspectorView view : {InspectorView::mesh, InspectorView::traversal, InspectorView::reorder,
-                                   InspectorView::compression})
+                                   InspectorView::compression, InspectorView::layout})
     if (name == inspector_view_name(view)) return view;
   return std::nullopt;
 }
@@ -69,7 +71,8 @@ MainWindow::MainWindow(QWidget* parent)
       traversal_(new TraversalController(this)),
       traversal_panel_(new TraversalPanel(traversal_, this)),
       traversal_dock_(new QDockWidget(tr("Traversal"), this)),
-      scene_(std::make_unique<TraversalScene>(view_->renderer())) {
+      scene_(std::make_unique<TraversalScene>(view_->renderer())),
+      layout_(new LayoutInspector(this, view_)) {
   setCentralWidget(view_);
   stats_dock_->setObjectName(QStringLiteral("statistics"));
   stats_dock_->setWidget(stats_);
@@ -81,7 +84,7 @@ MainWindow::MainWindow(QWidget* parent)
   traversal_dock_->setFeatures(stats_dock_->features());
   addDockWidget(Qt::RightDockWidgetArea, traversal_dock_);
   traversal_dock_->hide();
-  resizeDocks({stats_dock_, traversal_dock_}, {330, 420}, Qt::Horizontal);
+  resizeDocks({stats_dock_, traversal_dock_, layout_->dock()}, {330, 420, 500}, Qt::Horizontal);
   setAcceptDrops(true);
   createInspectorDocks();
   createActions();
@@ -164,9 +167,14 @@ void MainWindow::createActions() {
       {QT_TR_NOOP("By Face &Degree"), FaceColouring::degree, Qt::Key_1},
       {QT_TR_NOOP("By Face &Order (layout)"), FaceColouring::order, Qt::Key_2},
       {QT_TR_NOOP("&Uniform"), FaceColouring::uniform, Qt::Key_3},
+      {QT_TR_NOOP("By &Vertex Order"), FaceColouring::vertex_order, Qt::Key_4},
+      {QT_TR_NOOP("By Vertex &Span"), FaceColouring::vertex_span, Qt::Key_5},
   };
   for (const auto& entry : kColourings) {
     QAction* action = colouring->addAction(tr(entry.text));
+    // The toolbar's buttons say it shorter ("By Face &Order (layout)" -> "Face Order"), so the
+    // views' buttons fit beside them at 1280 pixels.
+    action->setIconText(action->text().remove(QLatin1Char('&')).remove(QStringLiteral("By ")).remove(QStringLiteral(" (layout)")));
     action->setCheckable(true);
     action->setShortcut(entry.key);
     action->setData(int(entry.colouring));
@@ -177,6 +185,7 @@ void MainWindow::createActions() {
   view->addSeparator();
   view->addAction(stats_dock_->toggleViewAction());
   view->addAction(traversal_dock_->toggleViewAction());
+  view->addAction(layout_->dock()->toggleViewAction());
   view->addSeparator();
   view_group_ = new QActionGroup(this);
   const struct {
@@ -185,6 +194,7 @@ void MainWindow::createActions() {
     int key;
   } kViews[] = {{QT_TR_NOOP("&Mesh View"), InspectorView::mesh, int(Qt::CTRL) | int(Qt::Key_1)},
                 {QT_TR_NOOP("&Traversal View"), InspectorView::traversal, int(Qt::CTRL) | int(Qt::Key_2)},
+                {QT_TR_NOOP("&Layout View"), InspectorView::layout, int(Qt::CTRL) | int(Qt::Key_3)},
                 {QT_TR_NOOP("Re&order View"), InspectorView::reorder, int(Qt::CTRL) | int(Qt::Key_4)},
                 {QT_TR_NOOP("&Compression View"), InspectorView::compression, int(Qt::CTRL) | int(Qt::Key_5)}};
   for (const auto& entry : kViews) {
@@ -271,6 +281,7 @@ void MainWindow::meshChanged(std::shared_ptr<const IndexedMesh> mesh, const QStr
   shown_mesh_ = std::move(mesh);
   shown_coded_ = std::move(coded);
   shown_mesh_name_ = name;
+  layout_->setMesh(shown_mesh_);
   // The traversal runs when it is looked at: now, or when the view is switched to.
   if (view_mode_ == InspectorView::traversal) traversal_->setMesh(shown_mesh_, shown_mesh_name_, shown_coded_);
   showInspectorDocks();
@@ -282,6 +293,8 @@ void MainWindow::setView(InspectorView view) {
   if (view == view_mode_) return;
   const InspectorView previous = view_mode_;
   view_mode_ = view;
+  // The layout view's highlights go first, before another view writes the colours.
+  if (previous == InspectorView::layout) layout_->setActive(false);
   const bool traversal = view == InspectorView::traversal;
   for (QAction* action : traversal_panel_->shortcutActions()) action->setEnabled(traversal);
   if (traversal) {
@@ -312,6 +325,9 @@ void MainWindow::setView(InspectorView view) {
     view_->setColouring(mesh_colouring_);
     view_->refresh();
   }
+  // The layout view has its own dock instead of the statistics, over the mesh colourings.
+  if (view == InspectorView::layout) stats_dock_->hide();
+  layout_->setActive(view == InspectorView::layout);
   for (QAction* action : colouring_group_->actions())
     if (action->data().toInt() == int(mesh_colouring_)) action->setChecked(!traversal);
   showInspectorDocks();

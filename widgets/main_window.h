@@ -31,6 +31,7 @@ namespace ps::gui {
 
 class BackgroundTask;
 class CompressionPanel;
+class LayoutInspector;
 class MeshView;
 class ReorderPanel;
 class StatisticsJob;
@@ -39,8 +40,8 @@ class TraversalController;
 class TraversalPanel;
 class TraversalScene;
 
-enum class InspectorView : std::uint8_t { mesh, traversal, reorder, compression };
-// "mesh", "traversal", "reorder", "compression"
+enum class InspectorView : std::uint8_t { mesh, traversal, reorder, compression, layout };
+// "mesh", "traversal", "reorder", "compression", "layout"
 QString inspector_view_name(InspectorView view);
 std::optional<InspectorView> inspector_view_from_name(const QString& name);
 
@@ -76,6 +77,7 @@ class MainWindow : public QMainWindow {
   TraversalController* traversal() const { return traversal_; }
   TraversalPanel* traversalPanel() const { return traversal_panel_; }
   TraversalScene* traversalScene() const { return scene_.get(); }
+  LayoutInspector* layout() const { return layout_; }
 
   // --- the reorder and compression views (main_window_inspector.cpp) ------------------
   ReorderPanel* reorderPanel() const { return reorder_panel_; }
@@ -183,6 +185,9 @@ class MainWindow : public QMainWindow {
   QAction* redo_action_ = nullptr;
   QAction* export_action_ = nullptr;
   BackgroundTask* export_task_ = nullptr;
+
+  // The layout view (its diagram, metrics, 3D highlights and picking).
+  LayoutInspector* layout_;
 };
 
 }  // namespace ps::gui

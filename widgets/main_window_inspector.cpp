@@ -198,7 +198,8 @@ void MainWindow::restoreSettings() {
   if (settings.contains(QLatin1String(kGeometryKey))) restoreGeometry(settings.value(QLatin1String(kGeometryKey)).toByteArray());
   const int colouring = settings.value(QLatin1String(kColouringKey), int(FaceColouring::degree)).toInt();
   if (colouring == int(FaceColouring::degree) || colouring == int(FaceColouring::order) ||
-      colouring == int(FaceColouring::uniform))
+      colouring == int(FaceColouring::uniform) || colouring == int(FaceColouring::vertex_order) ||
+      colouring == int(FaceColouring::vertex_span))
     setColouring(FaceColouring(colouring));
   if (const auto view = inspector_view_from_name(settings.value(QLatin1String(kViewKey)).toString())) setView(*view);
   // The docks last: the view just chose which are visible, the saved state says where.

@@ -1,10 +1,12 @@
-// polystream-gui [FILE] [--view mesh|traversal|reorder|compression] [--coder C] [--focus F]
-//                [--direction D] [--step K] [--method M [--apply]] [--bits B | --lossless]
-//                [--colouring degree|order|uniform] [--screenshot OUT.png] [--size WxH]
+// polystream-gui [FILE] [--view mesh|traversal|layout|reorder|compression] [--coder C] [--focus F]
+//                [--direction D] [--step K] [--faces B:E] [--vertices B:E] [--order stored|compact]
+//                [--method M [--apply]] [--bits B | --lossless]
+//                [--colouring degree|order|uniform|vertex-order|vertex-span] [--screenshot OUT.png] [--size WxH]
 //
 // Opens FILE (by default a teaching mesh shipped in resources/meshes) in the main window, in
 // the mesh view or the traversal view (coder C, the degree coder's focus strategy F, encoding
-// or decoding, K steps applied), the reorder view (method M previewed) or the compression view
+// or decoding, K steps applied), the layout view (the diagram zoomed to faces B:E and vertices
+// B:E, "B:" for the rest; rows as stored or in first-use order), the reorder view (method M previewed) or the compression view
 // (every coder at B bits). Interactively, what --view and --colouring do not say comes from the
 // last session's settings. With --screenshot it renders that state at --size (default
 // 1280x800) into OUT.png and exits: 0 when the image was written, 1 with a message on stderr
@@ -19,10 +21,13 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "core/reorder/reorder.h"
 #include "widgets/compression_panel.h"
+#include "widgets/layout_controller.h"
+#include "widgets/layout_inspector.h"
 #include "widgets/main_window.h"
 #include "widgets/reorder_panel.h"
 #include "widgets/traversal_controller.h"
@@ -42,6 +47,8 @@ std::optional<ps::gui::FaceColouring> parse_colouring(const QString& name) {
   if (name == QLatin1String("degree")) return ps::gui::FaceColouring::degree;
   if (name == QLatin1String("order")) return ps::gui::FaceColouring::order;
   if (name == QLatin1String("uniform")) return ps::gui::FaceColouring::uniform;
+  if (name == QLatin1String("vertex-order")) return ps::gui::FaceColouring::vertex_order;
+  if (name == QLatin1String("vertex-span")) return ps::gui::FaceColouring::vertex_span;
   return std::nullopt;
 }
 
@@ -61,6 +68,17 @@ QString default_mesh(ps::gui::InspectorView view) {
 
 void fail(const QString& message) { std::fprintf(stderr, "polystream-gui: %s\n", qUtf8Printable(message)); }
 
+// "B:E" (E > B) or "B:" (to the end) as [B, E); nullopt when malformed.
+std::optional<ps::gui::FaceSpan> parse_span(const QString& text) {
+  const QStringList parts = text.split(QLatin1Char(':'));
+  if (parts.size() != 2) return std::nullopt;
+  bool begin_ok = false, end_ok = true;
+  const qulonglong begin = parts[0].toULongLong(&begin_ok);
+  const qulonglong end = parts[1].isEmpty() ? std::numeric_limits<qulonglong>::max() : parts[1].toULongLong(&end_ok);
+  if (!begin_ok || !end_ok || end <= begin) return std::nullopt;
+  return ps::gui::FaceSpan{begin, end};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,10 +97,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption size_option(QStringLiteral("size"), QStringLiteral("Window size (default 1280x800)."),
                                        QStringLiteral("WxH"), QStringLiteral("1280x800"));
   const QCommandLineOption colouring_option(QStringLiteral("colouring"),
-                                            QStringLiteral("Face colouring: degree (default), order or uniform."),
-                                            QStringLiteral("NAME"), QStringLiteral("degree"));
+                                            QStringLiteral("Face colouring: degree (the default; order in the layout view), order, "
+                                                           "uniform, vertex-order or vertex-span."),
+                                            QStringLiteral("NAME"));
   const QCommandLineOption view_option(QStringLiteral("view"),
-                                       QStringLiteral("View: mesh (default), traversal, reorder or compression."),
+                                       QStringLiteral("View: mesh (default), traversal, layout, reorder or compression."),
                                        QStringLiteral("V"), QStringLiteral("mesh"));
   const QCommandLineOption method_option(QStringLiteral("method"),
                                          QStringLiteral("Reorder view: the method previewed (as `polystream reorder --method`)."),
@@ -104,21 +123,46 @@ int main(int argc, char** argv) {
                                             QStringLiteral("D"), QStringLiteral("encode"));
   const QCommandLineOption step_option(QStringLiteral("step"), QStringLiteral("Traversal steps applied (default 0)."),
                                        QStringLiteral("K"), QStringLiteral("0"));
+  const QCommandLineOption faces_option(QStringLiteral("faces"),
+                                        QStringLiteral("Layout view: show faces B to E-1 (B: for the rest)."), QStringLiteral("B:E"));
+  const QCommandLineOption vertices_option(QStringLiteral("vertices"),
+                                           QStringLiteral("Layout view: show vertices B to E-1 (B: for the rest)."),
+                                           QStringLiteral("B:E"));
+  const QCommandLineOption order_option(QStringLiteral("order"),
+                                        QStringLiteral("Layout view: rows in the vertex order as stored (default) or compact (first use)."),
+                                        QStringLiteral("O"), QStringLiteral("stored"));
   for (const QCommandLineOption* option : {&screenshot_option, &size_option, &colouring_option, &view_option, &coder_option,
                                            &focus_option, &direction_option, &step_option, &method_option, &bits_option,
-                                           &lossless_option, &apply_option})
+                                           &lossless_option, &apply_option, &faces_option, &vertices_option, &order_option})
     parser.addOption(*option);
   parser.process(app);
 
-  const QString colouring_name = parser.value(colouring_option);
-  const std::optional<ps::gui::FaceColouring> colouring = parse_colouring(colouring_name);
-  if (!colouring) {
-    fail(QStringLiteral("--colouring: expected degree, order or uniform, got \"%1\"").arg(colouring_name));
-    return 1;
-  }
   const std::optional<ps::gui::InspectorView> view = ps::gui::inspector_view_from_name(parser.value(view_option));
   if (!view) {
-    fail(QStringLiteral("--view: expected mesh, traversal, reorder or compression, got \"%1\"").arg(parser.value(view_option)));
+    fail(QStringLiteral("--view: expected mesh, traversal, layout, reorder or compression, got \"%1\"").arg(parser.value(view_option)));
+    return 1;
+  }
+  const QString colouring_name = parser.isSet(colouring_option)          ? parser.value(colouring_option)
+                                 : *view == ps::gui::InspectorView::layout ? QStringLiteral("order")
+                                                                           : QStringLiteral("degree");
+  const std::optional<ps::gui::FaceColouring> colouring = parse_colouring(colouring_name);
+  if (!colouring) {
+    fail(QStringLiteral("--colouring: expected degree, order, uniform, vertex-order or vertex-span, got \"%1\"")
+             .arg(colouring_name));
+    return 1;
+  }
+  std::optional<ps::gui::FaceSpan> faces, vertices;
+  for (const auto& [option, span] : {std::pair{&faces_option, &faces}, std::pair{&vertices_option, &vertices}}) {
+    if (!parser.isSet(*option)) continue;
+    *span = parse_span(parser.value(*option));
+    if (!*span) {
+      fail(QStringLiteral("--%1: expected B:E with E > B, or B:, got \"%2\"").arg(option->names().front(), parser.value(*option)));
+      return 1;
+    }
+  }
+  const QString order = parser.value(order_option);
+  if (order != QLatin1String("stored") && order != QLatin1String("compact")) {
+    fail(QStringLiteral("--order: expected stored or compact, got \"%1\"").arg(order));
     return 1;
   }
   std::optional<ps::ReorderMethod> method;
@@ -190,6 +234,9 @@ int main(int argc, char** argv) {
   if (screenshot.isEmpty()) window.restoreSettings();
   if (!screenshot.isEmpty() || parser.isSet(colouring_option)) window.setColouring(*colouring);
   window.traversal()->setSettings(settings);
+  window.layout()->controller()->setRequestedRange(faces, vertices);
+  window.layout()->controller()->setOrder(order == QLatin1String("compact") ? ps::gui::LayoutOrder::compact
+                                                                            : ps::gui::LayoutOrder::stored);
   if (method) {
     ps::ReorderOptions reorder = window.reorderPanel()->options();
     reorder.method = *method;
@@ -245,6 +292,9 @@ int main(int argc, char** argv) {
       fail(message);
       QApplication::exit(1);
     });
+  } else if (*view == ps::gui::InspectorView::layout) {
+    // The diagram of the requested range at the dock's size, and the metrics.
+    QObject::connect(window.layout(), &ps::gui::LayoutInspector::shown, &app, save);
   } else if (*view == ps::gui::InspectorView::reorder) {
     // With --apply the picture is of the mesh after Apply: the panel then previews the method
     // again on the reordered mesh, and that second preview is the one shown.

@@ -36,8 +36,12 @@
 #include "widgets/traversal_controller.h"
 #include "widgets/traversal_panel.h"
 #include "widgets/traversal_scene.h"
+#include "tests/gui/render_compare.h"
 
 using ps::gui::Rgb;
+
+using ps::gui::testing::differing_fraction;
+using ps::gui::testing::save_for_inspection;
 
 namespace {
 
@@ -67,41 +71,10 @@ Rgb colour_of(vtkUnsignedCharArray* colours, vtkIdType f) {
   return Rgb{colours->GetValue(3 * f), colours->GetValue(3 * f + 1), colours->GetValue(3 * f + 2)};
 }
 
-// Compares two renders: a pixel of `a` matches when a pixel of `b` at most one pixel away
-// has every channel within `tolerance` (llvmpipe's noise and a one-pixel shift of the
-// projection pass; a face coloured wrongly does not). Returns the larger share of
-// unmatched pixels of the two directions.
-double one_way(const QImage& a, const QImage& b, int tolerance) {
-  std::size_t differing = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      const QRgb p = a.pixel(x, y);
-      bool matched = false;
-      for (int dy = -1; dy <= 1 && !matched; ++dy)
-        for (int dx = -1; dx <= 1 && !matched; ++dx) {
-          const int u = x + dx, v = y + dy;
-          if (u < 0 || v < 0 || u >= b.width() || v >= b.height()) continue;
-          const QRgb q = b.pixel(u, v);
-          matched = std::abs(qRed(p) - qRed(q)) <= tolerance && std::abs(qGreen(p) - qGreen(q)) <= tolerance &&
-                    std::abs(qBlue(p) - qBlue(q)) <= tolerance;
-        }
-      if (!matched) ++differing;
-    }
-  return double(differing) / double(a.width() * a.height());
-}
-double differing_fraction(const QImage& a, const QImage& b, int tolerance) {
-  if (a.size() != b.size() || a.isNull()) return 1.0;
-  return std::max(one_way(a, b, tolerance), one_way(b, a, tolerance));
-}
 constexpr int kPixelTolerance = 24;
 // The command line's window lays its 3D view out a pixel differently from the test's; text
 // labels then land on other pixels. A face's worth of pixels is several percent.
 constexpr double kMaxDifferingFraction = 0.01;
-
-void save_for_inspection(const QImage& image, const QString& name) {
-  const QString dir = qEnvironmentVariable("POLYSTREAM_SCREENSHOT_DIR");
-  if (!dir.isEmpty()) image.save(dir + QLatin1Char('/') + name);
-}
 
 // The named state of the baseline: the polygon tower, degree coder, 9 steps applied.
 constexpr const char* kBaselineMesh = "teaching-polygons.obj";
