@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/coding/coding.h"
@@ -61,12 +62,16 @@ class CorrectorCoder {
   };
   int context(Rule rule, int axis, const std::array<std::int64_t, 3>& d) const;
   void learn(Rule rule, const std::array<std::int64_t, 3>& d);
+  // Made on first use: most of the 216 sets never are, and each holds 35 adaptive models
+  // (building them all dominated decoding a mesh of a few hundred vertices).
   Models& models(Rule rule, int axis, int context, std::uint8_t spread) {
-    return models_[((static_cast<int>(rule) * 3 + axis) * kContexts + context) * kSpreads + spread];
+    std::unique_ptr<Models>& m = models_[((static_cast<int>(rule) * 3 + axis) * kContexts + context) * kSpreads + spread];
+    if (!m) m = std::make_unique<Models>();
+    return *m;
   }
   void encode_one(RangeEncoder& encoder, Models& m, std::int64_t d);
   std::int64_t decode_one(RangeDecoder& decoder, Models& m);
-  std::vector<Models> models_;
+  std::vector<std::unique_ptr<Models>> models_;
   std::vector<SymbolModel> selections_;  // per candidate count 2 .. kMaxCandidates
   Average averages_[kRuleCount];
 };
