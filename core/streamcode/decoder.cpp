@@ -107,7 +107,7 @@ class Decoder {
     // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
     // bounds what a hostile block can make the decoder allocate.
     if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
-    const std::array<std::int64_t, 3> d = models_.correctors.decode(*decoder_, rule);
+    const std::array<std::int64_t, 3> d = models_.correctors.decode(*decoder_, rule, geometry::CorrectorCoder::Spreads{});
     Grid g;
     if (!apply_corrector(prediction, d, top_, g)) damaged("a position off the grid");
     models_.last_position = g;

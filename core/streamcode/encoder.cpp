@@ -209,7 +209,7 @@ class Encoder final : public StreamEncoder {
 
   void code_position(const Grid& g, const Grid& prediction, Rule rule) {
     const double before = encoder_.bits_spent();
-    models_.correctors.encode(encoder_, rule, corrector(g, prediction, top_));
+    models_.correctors.encode(encoder_, rule, geometry::CorrectorCoder::Spreads{}, corrector(g, prediction, top_));
     models_.last_position = g;
     geometry_bits_ += encoder_.bits_spent() - before;
   }
