@@ -27,7 +27,22 @@ SourceMesh load_any_mesh(const std::string& path) {
   return SourceMesh{std::move(loaded.mesh), std::string(format_name(loaded.format)), std::move(loaded.warnings)};
 }
 
-void stream_any_mesh(const std::string& path, StreamSink& sink, bool keep_positions) {
+namespace {
+
+// Prints the reader's warnings (a 0-based OBJ, ...) as they pass on to the sink.
+class PrintWarnings final : public StreamFilter {
+ public:
+  using StreamFilter::StreamFilter;
+  void warning(const std::string& message) override {
+    print_warnings({message});
+    next().warning(message);
+  }
+};
+
+}  // namespace
+
+void stream_any_mesh(const std::string& path, StreamSink& out, bool keep_positions) {
+  PrintWarnings sink(out);
   if (is_stream_coded_file(path)) {
     decode_stream_code_file(path, sink);
     return;

@@ -151,6 +151,9 @@ struct IndexedStreamer::State {
   std::uint64_t faces = 0;
   std::optional<BoundingBox> box;
   std::vector<std::string> warnings;  // the first pass's, passed on once the stream begins
+  // How often the reader restarted in the first pass (OBJ found to be 0-based): the second
+  // pass's reader restarts at the same points, and nothing reaches the stream before the last.
+  std::uint32_t restarts = 0;
 
   class FirstPass final : public MeshSink {
    public:
@@ -192,7 +195,8 @@ struct IndexedStreamer::State {
     }
     void comment(const std::string& text) override { s_.header.comments.push_back(text); }
     void warning(const std::string& message) override { s_.warnings.push_back(message); }
-    // A reader that starts over (OBJ found to be 0-based) replays everything: forget it all.
+    // A reader that starts over (OBJ found to be 0-based) replays everything: forget it all
+    // but the warnings (the reason for the restart is one of them).
     void restart() override {
       s_.header = StreamHeader{};
       s_.positions.clear();
@@ -200,7 +204,7 @@ struct IndexedStreamer::State {
       s_.vertices = 0;
       s_.faces = 0;
       s_.box.reset();
-      s_.warnings.clear();
+      ++s_.restarts;
       declared_ = 0;
     }
     void end() override {
@@ -225,23 +229,33 @@ struct IndexedStreamer::State {
   class SecondPass final : public MeshSink {
    public:
     SecondPass(State& state, StreamSink& out)
-        : s_(state), out_(out), interleaver_(s_.last, s_.index, out, &s_.original_of_stream) {}
+        : s_(state), out_(out), interleaver_(s_.last, s_.index, out, &s_.original_of_stream), muted_(state.restarts > 0) {}
     void begin(const MeshHeader&) override {
+      // Before the first pass's last restart the reader delivers what the first pass forgot.
+      muted_ = restarts_ < s_.restarts;
+      vertices_ = faces_ = 0;
+      if (muted_) return;
       s_.index.assign(s_.last.size(), kNone);
       s_.original_of_stream.clear();
       s_.original_of_stream.reserve(s_.last.size());
       out_.begin(s_.header);
       for (const std::string& message : s_.warnings) out_.warning(message);
     }
-    void vertex(const VertexRecord&) override { ++vertices_; }
+    void vertex(const VertexRecord&) override {
+      if (!muted_) ++vertices_;
+    }
     void face(const FaceRecord& face) override {
+      if (muted_) return;
       if (faces_ >= s_.faces) mismatch();
       for (const IndexedMesh::Index v : face.vertices)
         if (v >= s_.last.size()) mismatch();
       interleaver_.face(face.vertices, static_cast<StreamIndex>(faces_++), position_of());
     }
+    void restart() override {
+      if (!muted_ || ++restarts_ > s_.restarts) mismatch();
+    }
     void end() override {
-      if (vertices_ != s_.vertices || faces_ != s_.faces) mismatch();
+      if (muted_ || vertices_ != s_.vertices || faces_ != s_.faces) mismatch();
       interleaver_.unreferenced(s_.last.size(), position_of());
       out_.end();
     }
@@ -263,6 +277,8 @@ struct IndexedStreamer::State {
     Interleaver interleaver_;
     std::uint64_t vertices_ = 0;
     std::uint64_t faces_ = 0;
+    std::uint32_t restarts_ = 0;
+    bool muted_ = false;
   };
 
   std::unique_ptr<FirstPass> first;

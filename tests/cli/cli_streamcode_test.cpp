@@ -38,6 +38,31 @@ TEST(CliStreamCode, EncodesAnyInputAndDecodesToAnyFormat) {
   }
 }
 
+// A 0-based OBJ (a face before the first index 0, which proves it) through the two-pass
+// streaming path: metrics, conversion to SMA and the streaming coder read it as the in-core
+// reader does, with its warning.
+TEST(CliStreamCode, AZeroBasedObjStreamsLikeItReadsInCore) {
+  TempDir dir;
+  const std::string mesh = dir.path("zero.obj");
+  write_file(mesh, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 3 2 0\nf 0 2 1\n");
+  const std::string warning = "warning: indices are 0-based (index 0 at line 6); read as 0-based";
+  const CommandResult metrics = run_polystream({"metrics", mesh, "--json"});
+  ASSERT_EQ(metrics.exit_code, 0) << metrics.err;
+  EXPECT_NE(metrics.err.find(warning), std::string::npos) << metrics.err;
+  const auto report = nlohmann::json::parse(metrics.out);
+  EXPECT_EQ(report["vertices"], 4);
+  EXPECT_EQ(report["faces"], 3);
+  ASSERT_EQ(run_polystream({"convert", mesh, dir.path("zero.sma")}).exit_code, 0);
+  const CommandResult sma = run_polystream({"compare", mesh, dir.path("zero.sma")});
+  EXPECT_EQ(sma.exit_code, 0) << sma.out << sma.err;
+  const CommandResult encoded = run_polystream({"encode", mesh, dir.path("zero.pss"), "--coder", "stream"});
+  ASSERT_EQ(encoded.exit_code, 0) << encoded.err;
+  EXPECT_NE(encoded.err.find(warning), std::string::npos) << encoded.err;
+  ASSERT_EQ(run_polystream({"decode", dir.path("zero.pss"), dir.path("back.obj")}).exit_code, 0);
+  const CommandResult same = run_polystream({"compare", mesh, dir.path("back.obj"), "--tolerance", "1e-3"});
+  EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
+}
+
 TEST(CliStreamCode, ADamagedFileIsAnErrorWithItsByteOffsetAndNoOutput) {
   TempDir dir;
   const std::string mesh = dir.path("mesh.obj");

@@ -80,15 +80,18 @@ TEST(StreamInterleave, TwoPassesOverEventsGiveTheSameStream) {
   EXPECT_EQ(zeros.events[1], "v 0 0 0");
   EXPECT_EQ(zeros.events[4], "f 0 1 2");
 
-  // A reader that restarts during the first pass (OBJ found to be 0-based) is followed; its
-  // warnings reach the stream after begin.
+  // A reader that restarts (OBJ found to be 0-based) restarts at the same point in both passes:
+  // nothing reaches the stream before the restart of the second pass, and the first pass's
+  // warnings (the reason for the restart among them) reach the stream after begin.
+  const auto replay = [&](MeshSink& sink) {
+    sink.vertex(VertexRecord{{7, 7, 7}, {}});
+    sink.warning("0-based indices");
+    sink.restart();
+    sink.warning("read again");
+    emit_mesh(mesh, sink);
+  };
   IndexedStreamer restarted;
-  MeshSink& first = restarted.first_pass();
-  first.vertex(VertexRecord{{7, 7, 7}, {}});
-  first.warning("0-based indices");
-  first.restart();
-  first.warning("read again");
-  emit_mesh(mesh, first);
+  replay(restarted.first_pass());
   struct Warnings final : StreamSink {
     void vertex(const std::array<double, 3>&) override {}
     void face(std::span<const StreamIndex>) override {}
@@ -98,9 +101,15 @@ TEST(StreamInterleave, TwoPassesOverEventsGiveTheSameStream) {
   } warnings;
   RecordingSink after_restart;
   StreamTee both({&after_restart, &warnings});
-  emit_mesh(mesh, restarted.second_pass(both));
+  replay(restarted.second_pass(both));
   EXPECT_EQ(after_restart.events, direct.events);
-  EXPECT_EQ(warnings.seen, (std::vector<std::string>{"read again"}));
+  EXPECT_EQ(warnings.seen, (std::vector<std::string>{"0-based indices", "read again"}));
+  // A second pass restarting where the first did not is a changed input.
+  IndexedStreamer once;
+  emit_mesh(mesh, once.first_pass());
+  RecordingSink unused;
+  EXPECT_EQ(error_of([&] { replay(once.second_pass(unused)); }),
+            "the input changed between the two passes of the interleaving");
 
   // A second pass that differs from the first is an error, not a wrong stream.
   IndexedStreamer changed;
