@@ -81,7 +81,7 @@ BlockReader::BlockReader(std::span<const std::uint8_t> bytes, std::string name)
   const auto version = cursor_.read_le<std::uint16_t>("the version");
   if (version != kVersion)
     throw Error(source(), Location::byte(4), "unsupported streaming-coder version " + std::to_string(version) +
-                                                      " (this build reads version 1)");
+                                                      " (this build reads version " + std::to_string(kVersion) + ")");
   const std::uint64_t mode_at = cursor_.offset();
   if (cursor_.read_le<std::uint8_t>("the mode") != kQuantized)
     throw Error(source(), Location::byte(mode_at), "unknown position mode (expected 1, quantized)");

@@ -44,7 +44,9 @@ struct Models {
   std::vector<SymbolModel> next;           // [op][last corner?]
   BitModel final_bit[4][15];               // [min(open edges, 3)][min(uses, 14)]
   BitModel lone_final;
-  SymbolModel index_width{33};  // active indices: the bit width of their distance from the newest
+  // Active indices: the bit width of their distance from the newest, per op coding it.
+  std::vector<SymbolModel> index_width = std::vector<SymbolModel>(kOpCount, SymbolModel(33));
+  SymbolModel& index_model() { return index_width[previous_op]; }
   geometry::CorrectorCoder correctors;
 
   Op previous_op = kStart, op_before = kStart;

@@ -37,7 +37,8 @@
 //             Corners c3.. of polygons: ALONG / NEW / OLD per corner, in the same way.
 //   locate    an old vertex: one of 16 cache slots (the most recently used active vertices,
 //             newest first; SMC caches the previous triangle's three) or a miss and its index
-//             in the active set: the bit width of its distance from the newest end (adaptive),
+//             in the active set: the bit width of its distance from the newest end (adaptive,
+//             in the context of the op coding it),
 //             then the bits below the leading one (uniform).
 //   final     per distinct corner after the face: finalized now?, in the context (min(open
 //             boundary half-edges at it, 3), min(use count, 14)).
@@ -49,8 +50,9 @@
 //             Correctors wrapped into each axis' range, coded by core/geometry's CorrectorCoder.
 //
 // ---------------------------------------------------------------------------------------
-// FILE FORMAT (".pss" by convention; little-endian; version 1)
-//   header   "PSSC", u16 version = 1, u8 mode = 1 (quantized), u8 bits (8..24),
+// FILE FORMAT (".pss" by convention; little-endian; version 2: version 1 files, whose active
+// indices shared one width model, are not read any more; nothing was released with them)
+//   header   "PSSC", u16 version = 2, u8 mode = 1 (quantized), u8 bits (8..24),
 //            6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
 //            (UINT64_MAX = unknown), u32 faces per block (1..2^20), u32 comment count C,
 //            C x (u32 length L, L bytes), u32 CRC-32 of all header bytes before it.

@@ -105,7 +105,7 @@ TEST(StreamCodeHostile, MessagesNameWhatIsWrong) {
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 0: not a streaming-coded mesh (expected the magic PSSC)");
   copy = bytes;
   copy[4] = 9;
-  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 4: unsupported streaming-coder version 9 (this build reads version 1)");
+  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 4: unsupported streaming-coder version 9 (this build reads version 2)");
   copy = bytes;
   copy.push_back(0);
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte " + std::to_string(bytes.size()) + ": 1 bytes after the end marker");
