@@ -19,11 +19,19 @@ constexpr std::int32_t kCoefficients[] = {
 constexpr std::uint32_t kTableEnd = 4 + sizeof kCoefficients / sizeof kCoefficients[0];
 static_assert(kTableEnd == 65);
 
-// Per vertex, the corners that reference it (face, position in its cycle), in face order.
+// Per vertex, the corners that reference it in face order, each with what the rules look at
+// first: its face, degree and the two neighbours in the cycle. Keeping these beside the corner
+// makes the across search (the planner's innermost loop) read one array sequentially instead
+// of jumping into the face offsets and cycles for every corner it looks at.
+struct CornerEntry {
+  std::uint32_t face = 0;
+  std::uint32_t corner = 0;  // index into faces.vertices
+  std::uint32_t degree = 0;  // of the face
+  std::uint32_t prev = kNoVertex, next = kNoVertex;  // the cycle's neighbours of this corner
+};
 struct CornerIndex {
-  std::vector<std::uint32_t> start;   // vertex -> first entry
-  std::vector<std::uint32_t> face;    // entry -> face
-  std::vector<std::uint32_t> corner;  // entry -> corner (index into faces.vertices)
+  std::vector<std::uint32_t> start;  // vertex -> first entry
+  std::vector<CornerEntry> entries;
 };
 
 CornerIndex index_corners(std::uint32_t vertex_count, GeometryFaces faces) {
@@ -31,16 +39,23 @@ CornerIndex index_corners(std::uint32_t vertex_count, GeometryFaces faces) {
   index.start.assign(std::size_t(vertex_count) + 1, 0);
   for (const std::uint32_t v : faces.vertices) ++index.start[v + 1];
   for (std::uint32_t v = 0; v < vertex_count; ++v) index.start[v + 1] += index.start[v];
-  index.face.resize(faces.vertices.size());
-  index.corner.resize(faces.vertices.size());
-  std::vector<std::uint32_t> fill(index.start.begin(), index.start.end() - 1);
+  index.entries.resize(faces.vertices.size());
+  // start[v] counts up while v's entries are filled; afterwards start[v] is where v + 1's
+  // entries begin, so shifting by one restores the starts without a second array.
   const std::size_t face_count = faces.offsets.empty() ? 0 : faces.offsets.size() - 1;
-  for (std::uint32_t f = 0; f < face_count; ++f)
-    for (std::uint32_t c = faces.offsets[f]; c < faces.offsets[f + 1]; ++c) {
-      const std::uint32_t at = fill[faces.vertices[c]]++;
-      index.face[at] = f;
-      index.corner[at] = c;
+  for (std::uint32_t f = 0; f < face_count; ++f) {
+    const std::uint32_t begin = faces.offsets[f], end = faces.offsets[f + 1], n = end - begin;
+    for (std::uint32_t c = begin; c < end; ++c) {
+      CornerEntry& entry = index.entries[index.start[faces.vertices[c]]++];
+      entry.face = f;
+      entry.corner = c;
+      entry.degree = n;
+      entry.prev = faces.vertices[c == begin ? end - 1 : c - 1];
+      entry.next = faces.vertices[c + 1 == end ? begin : c + 1];
     }
+  }
+  for (std::uint32_t v = vertex_count; v > 0; --v) index.start[v] = index.start[v - 1];
+  index.start[0] = 0;
   return index;
 }
 
@@ -82,15 +97,11 @@ class Planner {
   std::uint32_t across_vertex(std::uint32_t far, std::uint32_t near, std::uint32_t face) const {
     const std::uint32_t end = std::min(index_.start[far + 1], index_.start[far] + kCornerLimit);
     for (std::uint32_t e = index_.start[far]; e < end; ++e) {
-      const std::uint32_t g = index_.face[e];
-      if (g == face) continue;
-      const std::uint32_t begin = faces_.offsets[g], n = faces_.offsets[g + 1] - begin;
-      if (n < 3) continue;
-      const std::uint32_t i = index_.corner[e] - begin;
-      const std::uint32_t next = at(begin, n, i, 1), prev = at(begin, n, i, -1);
+      const CornerEntry& entry = index_.entries[e];
+      if (entry.face == face || entry.degree < 3) continue;
       std::uint32_t x = kNoVertex;
-      if (next == near) x = prev;
-      else if (prev == near) x = next;
+      if (entry.next == near) x = entry.prev;
+      else if (entry.prev == near) x = entry.next;
       if (x != kNoVertex && x != far && x != near && known(x)) return x;
     }
     return kNoVertex;
@@ -111,11 +122,23 @@ class Planner {
     across.rule = Rule::across;
     const std::uint32_t end = std::min(index_.start[v + 1], index_.start[v] + kCornerLimit);
     for (std::uint32_t e = index_.start[v]; e < end && within.count < kMaxCandidates; ++e) {
-      const std::uint32_t g = index_.face[e];
-      const std::uint32_t g_begin = faces_.offsets[g], g_n = faces_.offsets[g + 1] - g_begin;
-      const std::uint32_t j = index_.corner[e] - g_begin;
+      const CornerEntry& entry = index_.entries[e];
+      const std::uint32_t g = entry.face, g_n = entry.degree;
+      if (g_n < 3) continue;  // no rule uses a face of fewer than three corners
+      // An across candidate from the edge near-far, near next to v on the given side.
+      const auto try_across = [&](std::uint32_t near, std::uint32_t far) {
+        if (!known(near) || !known(far) || near == far || near == v || far == v) return;
+        const std::uint32_t x = across_vertex(far, near, g);
+        if (x != kNoVertex) add(across, {far, x, near, 0});
+      };
+      if (g_n == 3) {
+        // No within rule in a triangle, and its two sides name the same edge: the one from
+        // the previous corner (near) to the next (far).
+        if (!within.count && across.count < kMaxCandidates) try_across(entry.prev, entry.next);
+        continue;
+      }
+      const std::uint32_t g_begin = faces_.offsets[g], j = entry.corner - g_begin;
       for (const int side : {-1, 1}) {
-        if (g_n < 4) break;  // no within rule in a triangle
         const std::uint32_t p1 = at(g_begin, g_n, j, side), p2 = at(g_begin, g_n, j, 2 * side),
                             p3 = at(g_begin, g_n, j, 3 * side);
         if (known(p1) && known(p2) && known(p3) && p1 != v && p2 != v && p3 != v)
@@ -123,13 +146,8 @@ class Planner {
         if (g_n == 4) break;  // a quad's two sides give the same parallelogram
       }
       if (within.count || across.count == kMaxCandidates) continue;
-      for (const int side : {-1, 1}) {
-        if (g_n == 3 && side == 1) break;  // a triangle's two sides name the same edge
-        const std::uint32_t near = at(g_begin, g_n, j, side), far = at(g_begin, g_n, j, 2 * side);
-        if (g_n < 3 || !known(near) || !known(far) || near == far || near == v || far == v) continue;
-        const std::uint32_t x = across_vertex(far, near, g);
-        if (x != kNoVertex) add(across, {far, x, near, 0});
-      }
+      try_across(entry.prev, at(g_begin, g_n, j, -2));
+      try_across(entry.next, at(g_begin, g_n, j, 2));
     }
     if (within.count) return within;
     if (across.count) return across;
