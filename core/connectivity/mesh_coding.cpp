@@ -263,13 +263,16 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source, Trace
   if (!decoder.consumed_exactly())
     throw Error(source, Location::byte(decoder.bytes_read()), "connectivity stream has bytes after its end");
 
-  const std::vector<std::array<double, 3>> decoded = decode_geometry(
+  std::vector<std::array<double, 3>> decoded = decode_geometry(
       coded.geometry, positions, {output.offsets, output.vertices}, source, geometry_offset);
   IndexedMesh mesh;
   mesh.position_type = coded.position_type;
-  mesh.positions.resize(positions);
-  for (std::uint32_t p = 0; p < positions; ++p)
-    mesh.positions[coded.keeps_order ? order.position_original[p] : p] = decoded[p];
+  if (coded.keeps_order) {
+    mesh.positions.resize(positions);
+    for (std::uint32_t p = 0; p < positions; ++p) mesh.positions[order.position_original[p]] = decoded[p];
+  } else {
+    mesh.positions = std::move(decoded);
+  }
   if (!coded.keeps_order) {
     mesh.face_offsets = std::move(output.offsets);
     mesh.face_vertices = std::move(output.vertices);

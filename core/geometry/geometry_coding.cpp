@@ -160,15 +160,17 @@ float from_ordered(std::uint32_t code) {
 }
 
 
-void count_rules(const std::vector<PlannedVertex>& plan, GeometryStats& stats) {
-  for (const PlannedVertex& p : plan) {
-    switch (p.rule) {
-      case Rule::within: ++stats.within; break;
-      case Rule::across: ++stats.across; break;
-      case Rule::delta: ++stats.delta; break;
-      case Rule::none: ++stats.none; break;
-    }
+void count_rule(Rule rule, GeometryStats& stats) {
+  switch (rule) {
+    case Rule::within: ++stats.within; break;
+    case Rule::across: ++stats.across; break;
+    case Rule::delta: ++stats.delta; break;
+    case Rule::none: ++stats.none; break;
   }
+}
+
+void count_rules(const std::vector<PlannedVertex>& plan, GeometryStats& stats) {
+  for (const PlannedVertex& p : plan) count_rule(p.rule, stats);
 }
 
 }  // namespace
@@ -278,17 +280,21 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
   require_geometry_can_hold(coded, vertex_count, source, stream_offset);
   for (const std::uint32_t v : faces.vertices)
     if (v >= vertex_count) throw std::logic_error("decode_geometry: a face references a missing vertex");
-  const std::vector<PlannedVertex> plan = geometry::plan_prediction(vertex_count, faces);
   std::uint64_t selections = 0, subsets = 0;
   RangeDecoder decoder(coded.stream);
   CorrectorCoder correctors;
+  GeometryStats rules;  // per rule counts, for the stats
   positions.resize(vertex_count);
   // Every 1024 positions: stop early on a truncated stream.
-  const auto check = [&] { decoder.require_intact(source, stream_offset, "geometry"); };
+  std::size_t planned = 0;
+  const auto count = [&](const PlannedVertex& p) {
+    count_rule(p.rule, rules);
+    if ((planned++ & 1023) == 1023) decoder.require_intact(source, stream_offset, "geometry");
+  };
+  // Each position is decoded as soon as the plan reaches it (the plan never looks at positions).
   if (coded.mode == CodedGeometry::Mode::float32) {
     std::vector<std::array<float, 3>> x(vertex_count);
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      const PlannedVertex& p = plan[i];
+    geometry::plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) {
       std::array<Predicted<float>, 3> prediction;
       CorrectorCoder::Spreads spreads;
       for (int k = 0; k < 3; ++k) {
@@ -300,14 +306,13 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         x[p.vertex][k] = from_ordered(ordered(prediction[k].value) + static_cast<std::uint32_t>(d[k]));
         positions[p.vertex][k] = x[p.vertex][k];
       }
-      if ((i & 1023) == 1023) check();
-    }
+      count(p);
+    });
   } else {
     const Quantization& grid = coded.quantization;
     const std::array<std::uint32_t, 3> top = {grid.top(0), grid.top(1), grid.top(2)};
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      const PlannedVertex& p = plan[i];
+    geometry::plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) {
       GridCandidates g = grid_candidates(p, q);
       if (coded.revision == 0) g.spreads = {};
       unsigned mask = all_candidates(g);
@@ -328,14 +333,13 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         q[p.vertex][k] = static_cast<std::uint32_t>(value);
         positions[p.vertex][k] = grid.dequantize(q[p.vertex][k], k);
       }
-      if ((i & 1023) == 1023) check();
-    }
+      count(p);
+    });
   }
   decoder.require_intact(source, stream_offset, "geometry");
   if (!decoder.consumed_exactly()) fail(decoder.bytes_read(), "the stream has bytes after its end");
   if (stats) {
-    *stats = {};
-    count_rules(plan, *stats);
+    *stats = rules;
     stats->selections = selections;
     stats->subsets = subsets;
     stats->bits = 8.0 * double(coded.stream.size() + geometry_header_size(coded.mode));

@@ -68,17 +68,14 @@ class Planner {
   // every lookup next to it linear); the same on both sides, so still deterministic.
   static constexpr std::uint32_t kCornerLimit = 256;
 
-  Planner(std::uint32_t vertex_count, GeometryFaces faces)
-      : faces_(faces), index_(index_corners(vertex_count, faces)), decoded_(vertex_count, 0) {
-    plan_.reserve(vertex_count);
-  }
+  Planner(std::uint32_t vertex_count, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit)
+      : faces_(faces), index_(index_corners(vertex_count, faces)), decoded_(vertex_count, 0), visit_(visit) {}
 
-  std::vector<PlannedVertex> run(std::uint32_t vertex_count) {
+  void run(std::uint32_t vertex_count) {
     const std::size_t face_count = faces_.offsets.empty() ? 0 : faces_.offsets.size() - 1;
     for (std::uint32_t f = 0; f < face_count; ++f) walk_face(f);
     for (std::uint32_t v = 0; v < vertex_count; ++v)
       if (!decoded_[v]) emit(none_for(v));
-    return std::move(plan_);
   }
 
  private:
@@ -175,16 +172,17 @@ class Planner {
     PlannedVertex p;
     p.vertex = v;
     p.rule = Rule::none;
-    if (!plan_.empty()) {
+    if (last_ != kNoVertex) {
       p.count = 1;
-      p.candidates[0].p1 = plan_.back().vertex;
+      p.candidates[0].p1 = last_;
     }
     return p;
   }
 
   void emit(const PlannedVertex& p) {
     decoded_[p.vertex] = 1;
-    plan_.push_back(p);
+    last_ = p.vertex;
+    visit_(p);
   }
 
   void walk_face(std::uint32_t face) {
@@ -228,7 +226,8 @@ class Planner {
   GeometryFaces faces_;
   CornerIndex index_;
   std::vector<std::uint8_t> decoded_;
-  std::vector<PlannedVertex> plan_;
+  const std::function<void(const PlannedVertex&)>& visit_;
+  std::uint32_t last_ = kNoVertex;  // the position planned last
 };
 
 }  // namespace
@@ -241,7 +240,15 @@ std::int32_t polygon_coefficient(std::uint32_t degree) {
 }
 
 std::vector<PlannedVertex> plan_prediction(std::uint32_t vertex_count, GeometryFaces faces) {
-  return Planner(vertex_count, faces).run(vertex_count);
+  std::vector<PlannedVertex> plan;
+  plan.reserve(vertex_count);
+  plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) { plan.push_back(p); });
+  return plan;
+}
+
+void plan_prediction(std::uint32_t vertex_count, GeometryFaces faces,
+                     const std::function<void(const PlannedVertex&)>& visit) {
+  Planner(vertex_count, faces, visit).run(vertex_count);
 }
 
 }  // namespace ps::geometry

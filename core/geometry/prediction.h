@@ -5,6 +5,7 @@
 // so the decoder knows every reference before it decodes a corrector.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/geometry/geometry.h"
@@ -37,6 +38,10 @@ struct PlannedVertex {
 // Every position exactly once: those the faces reference in walking order, then the rest in
 // index order.
 std::vector<PlannedVertex> plan_prediction(std::uint32_t vertex_count, GeometryFaces faces);
+// The same plan handed to `visit` one position at a time, as it is made: the decoder codes
+// each position right away instead of first storing a plan of 72 bytes per position.
+void plan_prediction(std::uint32_t vertex_count, GeometryFaces faces,
+                     const std::function<void(const PlannedVertex&)>& visit);
 
 // c_n = 2 cos(2 pi / n) in 16-bit fixed point (n >= 4).
 std::int32_t polygon_coefficient(std::uint32_t degree);
