@@ -218,11 +218,12 @@ class Machine {
     // for breadth_first: 0 = 0-slot nodes by the time their slots ran out, 1 = all nodes by age.
     std::uint32_t list_next[2] = {kNoNode, kNoNode};
     std::uint32_t list_prev[2] = {kNoNode, kNoNode};
+    std::uint32_t mark = 0;  // scratch
     bool in_list[2] = {false, false};
-    std::uint64_t stamp[2] = {0, 0};  // breadth_first ordering keys
-    std::uint32_t mark = 0;           // scratch
     bool alive = false;
+    std::uint64_t stamp[2] = {0, 0};  // breadth_first ordering keys
   };
+  static_assert(sizeof(Node) == 64, "one node per cache line (the small fields are packed before the stamps)");
   struct Boundary {
     std::uint32_t focus = kNoNode;
     std::uint32_t nodes = 0;
@@ -290,7 +291,7 @@ class Machine {
   std::size_t steps_ = 0;
   std::vector<std::string> labels_;
   std::vector<BoundaryChange> changes_;
-  std::vector<std::int64_t> values_;
+  std::vector<std::int64_t> values_;  // the step's values, kept for traces only
   std::vector<std::int64_t> slot_values_;
   std::uint32_t pending_events_ = 0;
   std::vector<std::uint32_t> state_active_, state_stacked_, state_sizes_;

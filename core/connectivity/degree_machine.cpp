@@ -251,7 +251,7 @@ void Machine::start_component(std::uint32_t u, std::uint32_t du, std::uint32_t v
   set_slots(nu, du - 1, true);
   focus_vertex_ = u;
   pending_events_ = boundary_event::start | boundary_event::grow;
-  values_ = {du, kInitialVertexContext};
+  if (trace_) values_ = {du, kInitialVertexContext};
   emit('V', du, kNoTraceId, nu);
 
   const std::uint32_t nv = new_node(v, dv, dv - 1, active_, clock_++);
@@ -259,7 +259,7 @@ void Machine::start_component(std::uint32_t u, std::uint32_t du, std::uint32_t v
   link(nv, nu);
   set_slots(nv, dv - 1, false);
   pending_events_ = boundary_event::grow;
-  values_ = {dv, kInitialVertexContext};
+  if (trace_) values_ = {dv, kInitialVertexContext};
   emit('V', dv, kNoTraceId, nu);
   move_focus();
 }
@@ -272,7 +272,7 @@ void Machine::close_boundary(bool hole, std::uint32_t trace_face) {
   std::uint32_t node = b.focus;
   focus_vertex_ = nodes_[node].vertex;
   cycle_.clear();
-  values_ = {degree, -1, degree};
+  if (trace_) values_ = {degree, -1, degree};
   for (std::uint32_t i = 0; i < degree; ++i, node = nodes_[node].next) {
     cycle_.push_back(nodes_[node].vertex);
     if (trace_) values_.push_back(node);
@@ -390,7 +390,7 @@ void Machine::begin_face(const Chain& chain, std::uint32_t degree, bool hole, st
   remaining_ = degree - chain.width;
   cycle_.clear();
   free_.clear();
-  values_ = {degree, chain.context, chain.width};
+  if (trace_) values_ = {degree, chain.context, chain.width};
   ++mark_;
   for (std::uint32_t node = chain.start;; node = nodes_[node].next) {
     cycle_.push_back(nodes_[node].vertex);
@@ -453,7 +453,7 @@ std::uint32_t Machine::add(std::uint32_t vertex, std::uint32_t degree) {
   boundaries_[active_].focus = node;
   --remaining_;
   free_.push_back(vertex);
-  values_ = {degree, vertex_context(face_degree_, face_hole_)};
+  if (trace_) values_ = {degree, vertex_context(face_degree_, face_hole_)};
   pending_events_ = boundary_event::grow;
   emit('V', degree, kNoTraceId, current_);
   return node;
@@ -648,7 +648,7 @@ Joined Machine::split(const Target& t) {
   free_.push_back(nodes_[q].vertex);
   if (k >= 2) set_slots(joined.ahead, k - 2, true);
   else run_backwards(joined);
-  values_ = {t.offset, t.range, k};
+  if (trace_) values_ = {t.offset, t.range, k};
   pending_events_ = boundary_event::split | boundary_event::push;
   emit('S', 0, kNoTraceId, current_);
   return joined;
@@ -798,7 +798,7 @@ Joined Machine::merge(const Target& t) {
   free_.push_back(nodes_[q].vertex);
   if (k >= 2) set_slots(joined.ahead, k - 2, true);
   else run_backwards(joined);
-  values_ = {t.stack_position, t.offset, t.range, k};
+  if (trace_) values_ = {t.stack_position, t.offset, t.range, k};
   pending_events_ = boundary_event::merge;
   emit('M', 0, kNoTraceId, current_);
   return joined;
