@@ -33,7 +33,8 @@ struct FaceCycles {
   std::vector<std::uint32_t> vertices;
   std::size_t count() const { return offsets.size() - 1; }
   void add(std::span<const std::uint32_t> cycle) {
-    vertices.insert(vertices.end(), cycle.begin(), cycle.end());
+    // One by one: cycles are short, and the copy call of a range insert costs more than this.
+    for (const std::uint32_t v : cycle) vertices.push_back(v);
     offsets.push_back(static_cast<std::uint32_t>(vertices.size()));
   }
 };

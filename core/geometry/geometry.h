@@ -113,6 +113,8 @@ struct Quantization {
   std::uint32_t top(int axis) const;          // Q_k: the largest grid value on the axis
   std::uint32_t quantize(double x, int axis) const;  // clamped to [0, top(axis)]
   double dequantize(std::uint32_t q, int axis) const;
+  // The same with step() computed once by the caller (decoding loops: step() is not free).
+  double dequantize(std::uint32_t q, int axis, double step) const;
   bool operator==(const Quantization&) const = default;
 };
 

@@ -311,6 +311,7 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
   } else {
     const Quantization& grid = coded.quantization;
     const std::array<std::uint32_t, 3> top = {grid.top(0), grid.top(1), grid.top(2)};
+    const double step = grid.step();
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
     geometry::plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) {
       GridCandidates g = grid_candidates(p, q);
@@ -331,7 +332,7 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
           fail(decoder.bytes_read(), "corrector " + std::to_string(d[k]) + " leaves the grid of axis " +
                                          std::to_string(k) + " (damaged input)");
         q[p.vertex][k] = static_cast<std::uint32_t>(value);
-        positions[p.vertex][k] = grid.dequantize(q[p.vertex][k], k);
+        positions[p.vertex][k] = grid.dequantize(q[p.vertex][k], k, step);
       }
       count(p);
     });

@@ -78,10 +78,12 @@ std::uint32_t Quantization::quantize(double x, int axis) const {
   return t >= limit ? limit : t <= 0 ? 0 : static_cast<std::uint32_t>(t);
 }
 
-double Quantization::dequantize(std::uint32_t q, int axis) const {
+double Quantization::dequantize(std::uint32_t q, int axis) const { return dequantize(q, axis, step()); }
+
+double Quantization::dequantize(std::uint32_t q, int axis, double step) const {
   if (convention == QuantizationConvention::draco)
-    return static_cast<float>(static_cast<float>(q) * static_cast<float>(step())) + static_cast<float>(min[axis]);
-  return min[axis] + q * step();
+    return static_cast<float>(static_cast<float>(q) * static_cast<float>(step)) + static_cast<float>(min[axis]);
+  return min[axis] + q * step;
 }
 
 }  // namespace ps
