@@ -251,10 +251,14 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source, Trace
   if (kept_faces + set_aside.count() != coded.face_count || kept_corners + set_aside.vertices.size() != coded.corner_count)
     throw Error(source, Location::byte(decoder.bytes_read()), "connectivity does not have the declared faces and corners");
 
+  // The traversal's cycles become the output's, mapped to positions in place (the counts were
+  // just checked against what was decoded, so reserving the declared corners is safe).
   FaceCycles output;
+  output.vertices = std::move(traversal.faces.vertices);
+  for (std::uint32_t& c : output.vertices) c = position_of[c];
   output.vertices.reserve(coded.corner_count);
-  for (const std::uint32_t c : traversal.faces.vertices) output.vertices.push_back(position_of[c]);
   output.offsets = std::move(traversal.faces.offsets);
+  output.offsets.reserve(std::size_t(coded.face_count) + 1);
   for (std::size_t f = 0; f < set_aside.count(); ++f)
     output.add({set_aside.vertices.data() + set_aside.offsets[f], set_aside.offsets[f + 1] - set_aside.offsets[f]});
   Order order;

@@ -207,7 +207,8 @@ class Planner {
       PlannedVertex best;
       std::uint32_t best_i = n;
       for (std::uint32_t t = 0; t < n; ++t) {
-        const std::uint32_t i = (last + t) % n;
+        // (last + t) mod n without a division: both are below n.
+        const std::uint32_t i = last + t < n ? last + t : last + t - n;
         if (known(faces_.vertices[begin + i])) continue;
         const PlannedVertex candidate = rule_for(begin, n, i);
         if (best_i == n || candidate.rule < best.rule ||
