@@ -238,7 +238,11 @@ class Machine {
   std::uint32_t new_node(std::uint32_t vertex, std::uint32_t degree, std::uint32_t slots, std::uint32_t boundary,
                          std::uint64_t age);
   std::uint32_t new_boundary();
-  void link(std::uint32_t a, std::uint32_t b);
+  void link(std::uint32_t a, std::uint32_t b) {  // inline: a few times per step
+    nodes_[a].next = b;
+    nodes_[b].prev = a;
+    if (trace_) changes_.push_back(BoundaryChange::link(a, b));
+  }
   void remove_node(std::uint32_t node);
   void set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap);
   void relabel(std::uint32_t node, std::uint32_t boundary);
@@ -262,7 +266,14 @@ class Machine {
     return trace_vertices_.empty() ? vertex : trace_vertices_[vertex];
   }
   void trace_slot(std::uint32_t node);
-  void emit(char letter, std::uint32_t degree, std::uint32_t face, std::uint32_t gate);  // degree 0: none
+  // Ends a step (degree 0: a label without a number). Inline: without a trace or labels there
+  // is nothing to record, and decoding ends a step for every vertex and face.
+  void emit(char letter, std::uint32_t degree, std::uint32_t face, std::uint32_t gate) {
+    ++steps_;
+    if (trace_ || keep_labels_) record_step(letter, degree, face, gate);
+    pending_events_ = 0;
+  }
+  void record_step(char letter, std::uint32_t degree, std::uint32_t face, std::uint32_t gate);
   void report_state(std::uint32_t gate);
 
   Focus focus_;

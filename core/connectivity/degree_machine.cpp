@@ -102,12 +102,6 @@ std::uint32_t Machine::new_node(std::uint32_t vertex, std::uint32_t degree, std:
   return id;
 }
 
-void Machine::link(std::uint32_t a, std::uint32_t b) {
-  nodes_[a].next = b;
-  nodes_[b].prev = a;
-  if (trace_) changes_.push_back(BoundaryChange::link(a, b));
-}
-
 void Machine::remove_node(std::uint32_t node) {
   for (int l = 0; l < 2; ++l) list_remove(l, node);
   Node& n = nodes_[node];
@@ -806,15 +800,9 @@ Joined Machine::merge(const Target& t) {
 
 // --- the trace -----------------------------------------------------------------------------
 
-void Machine::emit(char letter, std::uint32_t degree, std::uint32_t face, std::uint32_t gate) {
-  ++steps_;
-  if (!trace_) {
-    if (keep_labels_) labels_.push_back(numbered(letter, degree));
-    values_.clear();
-    pending_events_ = 0;
-    return;
-  }
+void Machine::record_step(char letter, std::uint32_t degree, std::uint32_t face, std::uint32_t gate) {
   labels_.push_back(numbered(letter, degree));
+  if (!trace_) return;  // labels only (values_ stays empty without a trace)
   changes_.push_back(BoundaryChange::gate(gate == kNoNode ? kNoTraceId : gate));
   values_.insert(values_.end(), slot_values_.begin(), slot_values_.end());
   TraceStep step;
