@@ -17,9 +17,10 @@ std::int32_t width_of(std::int64_t d) {
 
 }  // namespace
 
-CorrectorCoder::Models::Models() {
-  high.reserve(kWidths);
-  for (unsigned w = 0; w < kWidths; ++w) high.emplace_back(1u << high_bits(w));
+SymbolModel& CorrectorCoder::Models::high_model(unsigned bit_width) {
+  std::optional<SymbolModel>& slot = high[bit_width];
+  if (!slot) slot.emplace(1u << high_bits(bit_width));
+  return *slot;
 }
 
 CorrectorCoder::CorrectorCoder() : models_(kRuleCount * 3 * kContexts * kSpreads) {
@@ -80,7 +81,7 @@ void CorrectorCoder::encode_one(RangeEncoder& encoder, Models& m, std::int64_t d
   m.width.encode(encoder, width);
   if (width >= 2) {
     const unsigned high = high_bits(width), low = width - 1 - high;
-    m.high[width].encode(encoder, static_cast<std::uint32_t>((rest >> low) & ((1u << high) - 1)));
+    m.high_model(width).encode(encoder, static_cast<std::uint32_t>((rest >> low) & ((1u << high) - 1)));
     if (low) encoder.encode_bits(static_cast<std::uint32_t>(rest & ((1ull << low) - 1)), low);
   }
   m.sign.encode(encoder, d < 0);
@@ -93,7 +94,7 @@ std::int64_t CorrectorCoder::decode_one(RangeDecoder& decoder, Models& m) {
   std::uint64_t rest = width == 0 ? 0 : 1;
   if (width >= 2) {
     const unsigned high = high_bits(width), low = width - 1 - high;
-    rest = (rest << high) | m.high[width].decode(decoder);
+    rest = (rest << high) | m.high_model(width).decode(decoder);
     rest = (rest << low) | (low ? decoder.decode_bits(low) : 0);
   }
   const std::int64_t magnitude = static_cast<std::int64_t>(rest) + kDirect + 1;

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/coding/coding.h"
@@ -50,9 +52,9 @@ class CorrectorCoder {
   struct Models {
     SymbolModel small{2 * kDirect + 2};  // d + 15, then the escape
     SymbolModel width{kWidths};
-    std::vector<SymbolModel> high;       // per width
+    std::array<std::optional<SymbolModel>, kWidths> high;  // per width, made on first use
     BitModel sign;
-    Models();
+    SymbolModel& high_model(unsigned bit_width);
   };
   static constexpr int kContexts = 3;
   // Per rule: the running average bit width of the x and y correctors, in 1/16 bits.
@@ -61,12 +63,18 @@ class CorrectorCoder {
   };
   int context(Rule rule, int axis, const std::array<std::int64_t, 3>& d) const;
   void learn(Rule rule, const std::array<std::int64_t, 3>& d);
+  // Made on first use: a fresh model is the same whenever it is made, and most of the 216
+  // are never used by a small mesh (making them all, about 30000 allocations, dominated its
+  // decoding time).
   Models& models(Rule rule, int axis, int context, std::uint8_t spread) {
-    return models_[((static_cast<int>(rule) * 3 + axis) * kContexts + context) * kSpreads + spread];
+    const int index = ((static_cast<int>(rule) * 3 + axis) * kContexts + context) * kSpreads + spread;
+    std::unique_ptr<Models>& slot = models_[index];
+    if (!slot) [[unlikely]] slot = std::make_unique<Models>();
+    return *slot;
   }
   void encode_one(RangeEncoder& encoder, Models& m, std::int64_t d);
   std::int64_t decode_one(RangeDecoder& decoder, Models& m);
-  std::vector<Models> models_;
+  std::vector<std::unique_ptr<Models>> models_;
   std::vector<SymbolModel> selections_;  // per candidate count 2 .. kMaxCandidates
   Average averages_[kRuleCount];
 };
