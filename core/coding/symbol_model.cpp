@@ -103,12 +103,15 @@ void SymbolModel::rebuild() {
   // table_[t] = the largest symbol in [0, last_enabled] whose interval starts at or below
   // t << table_shift_: a decoded value in [t, t + 1) << shift has its symbol in
   // [table_[t], table_[t + 1]].
-  std::uint32_t symbol = 0;
-  for (std::size_t t = 0; t < table_.size(); ++t) {
-    const std::uint32_t threshold = static_cast<std::uint32_t>(t) << table_shift_;
-    while (symbol < last_enabled_ && cumulative_[symbol + 1] <= threshold) ++symbol;
-    table_[t] = static_cast<std::uint16_t>(symbol);
+  // Filled a symbol's run at a time (the starts never decrease): the entries below the first
+  // threshold at or above symbol s's start belong to s - 1; the rest to the last enabled one.
+  std::size_t t = 0;
+  for (std::uint32_t s = 1; s <= last_enabled_ && t < table_.size(); ++s) {
+    const std::uint32_t first_at_or_above = (cumulative_[s] + (1u << table_shift_) - 1) >> table_shift_;
+    const std::size_t end = std::min<std::size_t>(table_.size(), first_at_or_above);
+    for (; t < end; ++t) table_[t] = static_cast<std::uint16_t>(s - 1);
   }
+  for (; t < table_.size(); ++t) table_[t] = static_cast<std::uint16_t>(last_enabled_);
 }
 
 std::uint32_t SymbolModel::find_with_table(std::uint32_t scaled_value) const {
