@@ -251,10 +251,14 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source, Trace
   if (kept_faces + set_aside.count() != coded.face_count || kept_corners + set_aside.vertices.size() != coded.corner_count)
     throw Error(source, Location::byte(decoder.bytes_read()), "connectivity does not have the declared faces and corners");
 
+  // The traversal's cycles become the output's, mapped to positions in place (the counts were
+  // just checked against what was decoded, so reserving the declared corners is safe).
   FaceCycles output;
+  output.vertices = std::move(traversal.faces.vertices);
+  for (std::uint32_t& c : output.vertices) c = position_of[c];
   output.vertices.reserve(coded.corner_count);
-  for (const std::uint32_t c : traversal.faces.vertices) output.vertices.push_back(position_of[c]);
   output.offsets = std::move(traversal.faces.offsets);
+  output.offsets.reserve(std::size_t(coded.face_count) + 1);
   for (std::size_t f = 0; f < set_aside.count(); ++f)
     output.add({set_aside.vertices.data() + set_aside.offsets[f], set_aside.offsets[f + 1] - set_aside.offsets[f]});
   Order order;
@@ -263,13 +267,16 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source, Trace
   if (!decoder.consumed_exactly())
     throw Error(source, Location::byte(decoder.bytes_read()), "connectivity stream has bytes after its end");
 
-  const std::vector<std::array<double, 3>> decoded = decode_geometry(
+  std::vector<std::array<double, 3>> decoded = decode_geometry(
       coded.geometry, positions, {output.offsets, output.vertices}, source, geometry_offset);
   IndexedMesh mesh;
   mesh.position_type = coded.position_type;
-  mesh.positions.resize(positions);
-  for (std::uint32_t p = 0; p < positions; ++p)
-    mesh.positions[coded.keeps_order ? order.position_original[p] : p] = decoded[p];
+  if (coded.keeps_order) {
+    mesh.positions.resize(positions);
+    for (std::uint32_t p = 0; p < positions; ++p) mesh.positions[order.position_original[p]] = decoded[p];
+  } else {
+    mesh.positions = std::move(decoded);
+  }
   if (!coded.keeps_order) {
     mesh.face_offsets = std::move(output.offsets);
     mesh.face_vertices = std::move(output.vertices);
