@@ -251,7 +251,7 @@ class Encoder final : public StreamEncoder {
   }
 
   void encode_active(std::uint32_t slot) {
-    encode_active_index(encoder_, models_.index_width, boundary_.active_index(slot), boundary_.active_count());
+    encode_active_index(encoder_, models_.index_model(), boundary_.active_index(slot), boundary_.active_count());
   }
 
   void choose(const std::vector<std::uint32_t>& list, std::uint32_t id) {
