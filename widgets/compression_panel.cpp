@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
+#include <QStringList>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -17,6 +18,7 @@
 #include <mutex>
 
 #include "core/common/output.h"
+#include "widgets/number_text.h"
 
 namespace ps::gui {
 namespace {
@@ -24,7 +26,22 @@ namespace {
 const char* const kBitsKey = "compression/bits";
 const char* const kLosslessKey = "compression/lossless";
 
-enum Column { kCoder, kConnectivity, kGeometry, kTotal, kSplits, kMerges, kEncode, kDecode, kRoundTrip, kColumns };
+constexpr int kColumns = kCompressionColumns;
+
+// What the attribute section holds, in words: the property names, then the other kinds.
+QString attribute_contents(const IndexedMesh& mesh) {
+  QStringList parts;
+  for (const PropertyColumn& column : mesh.vertex_properties) parts << QString::fromStdString(column.spec.name);
+  for (const PropertyColumn& column : mesh.face_properties)
+    parts << QStringLiteral("face %1").arg(QString::fromStdString(column.spec.name));
+  if (!mesh.texcoords.empty()) parts << QStringLiteral("texture coordinates");
+  if (!mesh.corner_normals.empty()) parts << QStringLiteral("normals");
+  if (!mesh.face_group.empty()) parts << QStringLiteral("face groups");
+  for (const ExtraElement& element : mesh.extra_elements) parts << QString::fromStdString(element.name);
+  if (!mesh.comments.empty()) parts << QStringLiteral("comments");
+  if (parts.size() > 6) parts = parts.mid(0, 6) << QStringLiteral("...");
+  return parts.join(QStringLiteral(", "));
+}
 
 }  // namespace
 
@@ -63,13 +80,16 @@ CompressionPanel::CompressionPanel(QWidget* parent) : QWidget(parent), task_(new
   layout->addWidget(progress_);
 
   table_ = new QTableWidget(0, kColumns, this);
-  table_->setHorizontalHeaderLabels({tr("Coder"), tr("Conn. bpv"), tr("Geom. bpv"), tr("Bytes"), tr("Splits"),
-                                     tr("Merges"), tr("Enc. ms"), tr("Dec. ms"), tr("Round trip")});
-  table_->horizontalHeaderItem(kConnectivity)->setToolTip(tr("Connectivity bits per vertex (the whole stream)"));
-  table_->horizontalHeaderItem(kGeometry)->setToolTip(tr("Geometry bits per vertex"));
-  table_->horizontalHeaderItem(kTotal)->setToolTip(tr("The whole compressed file"));
-  table_->horizontalHeaderItem(kEncode)->setToolTip(tr("encode_mesh + write_coded_mesh, milliseconds"));
-  table_->horizontalHeaderItem(kDecode)->setToolTip(tr("read_coded_mesh + decode_mesh, milliseconds"));
+  table_->setHorizontalHeaderLabels({tr("Coder"), tr("Conn. bpv"), tr("Geom. bpv"), tr("Attributes"), tr("Bytes"),
+                                     tr("Splits"), tr("Merges"), tr("Enc. ms"), tr("Dec. ms"), tr("Round trip")});
+  table_->horizontalHeaderItem(kConnectivityColumn)->setToolTip(tr("Connectivity bits per vertex (the whole stream)"));
+  table_->horizontalHeaderItem(kGeometryColumn)->setToolTip(tr("Geometry bits per vertex"));
+  table_->horizontalHeaderItem(kAttributesColumn)
+      ->setToolTip(tr("Bytes of the raw attribute section: properties, texture coordinates, normals, groups, comments "
+                      "(kept lossless and uncoded; the same for every coder)"));
+  table_->horizontalHeaderItem(kBytesColumn)->setToolTip(tr("The whole compressed file, attributes included"));
+  table_->horizontalHeaderItem(kEncodeColumn)->setToolTip(tr("encode_mesh + write_coded_mesh, milliseconds"));
+  table_->horizontalHeaderItem(kDecodeColumn)->setToolTip(tr("read_coded_mesh + decode_mesh, milliseconds"));
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -211,19 +231,20 @@ void CompressionPanel::showRows(const std::vector<CoderResult>& rows) {
         result.setup.name,
         QString::number(result.bpv_connectivity, 'f', 3),
         QString::number(result.bpv_geometry, 'f', 3),
-        QString::number(qulonglong(result.total_bytes)),
-        QString::number(qulonglong(result.splits)),
-        QString::number(qulonglong(result.merges)),
-        QString::number(result.encode_seconds * 1000.0, 'f', 1),
-        QString::number(result.decode_seconds * 1000.0, 'f', 1),
+        count_text(result.attribute_bytes),
+        count_text(result.total_bytes),
+        count_text(result.splits),
+        count_text(result.merges),
+        decimal_text(result.encode_seconds * 1000.0, 1),
+        decimal_text(result.decode_seconds * 1000.0, 1),
         result.round_trip ? tr("pass") : tr("FAIL"),
     };
     for (int c = 0; c < kColumns; ++c) {
       auto* item = new QTableWidgetItem(texts[c]);
-      if (c != kCoder) item->setTextAlignment((c == kRoundTrip ? Qt::AlignHCenter : Qt::AlignRight) | Qt::AlignVCenter);
+      if (c != kCoderColumn) item->setTextAlignment((c == kRoundTripColumn ? Qt::AlignHCenter : Qt::AlignRight) | Qt::AlignVCenter);
       table_->setItem(int(r), c, item);
     }
-    QTableWidgetItem* check = table_->item(int(r), kRoundTrip);
+    QTableWidgetItem* check = table_->item(int(r), kRoundTripColumn);
     check->setForeground(result.round_trip ? QColor(0, 130, 0) : QColor(180, 0, 30));
     if (!result.round_trip) check->setToolTip(result.message);
   }
@@ -236,10 +257,16 @@ void CompressionPanel::showResults() {
     if (!result.round_trip) failures << QStringLiteral("%1: %2").arg(result.setup.name, result.message);
   const QString precision = lossless() ? tr("lossless") : tr("%1 bits").arg(bits());
   if (failures.isEmpty()) {
-    message_->setText(tr("%1: %2 vertices, every coder at %3; all round trips pass (decoded and compared up to order).")
-                          .arg(name_)
-                          .arg(results_.empty() ? 0 : results_.front().vertices)
-                          .arg(precision));
+    QString text = tr("%1: %2 vertices, every coder at %3; all round trips pass (decoded and compared up to order).")
+                       .arg(name_, count_text(results_.empty() ? 0 : results_.front().vertices), precision);
+    const std::uint64_t attributes = results_.empty() ? 0 : results_.front().attribute_bytes;
+    if (attributes > 0 && mesh_)
+    {
+      const QString contents = attribute_contents(*mesh_);
+      text += tr(" Bytes include %1 bytes of raw attributes%2, stored uncoded by every coder.")
+                  .arg(count_text(attributes), contents.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(contents));
+    }
+    message_->setText(text);
   } else {
     showError(tr("Round trip failed: %1").arg(failures.join(QStringLiteral("; "))));
   }
@@ -260,8 +287,8 @@ bool CompressionPanel::saveCoded(int row, const QString& path) {
     showError(QString::fromStdString(error.what()));
     return false;
   }
-  message_->setText(tr("Saved %1 (%2, %3 bytes)").arg(path, results_[std::size_t(row)].setup.name)
-                        .arg(qulonglong(results_[std::size_t(row)].total_bytes)));
+  message_->setText(tr("Saved %1 (%2, %3 bytes)")
+                        .arg(path, results_[std::size_t(row)].setup.name, count_text(results_[std::size_t(row)].total_bytes)));
   return true;
 }
 

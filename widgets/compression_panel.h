@@ -2,8 +2,9 @@
 // The compression view's dock (issue #7): the shown mesh encoded with every coder (the degree
 // coder with each focus strategy, Face Fixer and its variants, Edgebreaker) at a chosen
 // quantization (8..24 bits, default 12, or lossless) on a worker thread, with progress and
-// cancel; one table row per coder: connectivity and geometry bits per vertex, total bytes,
-// splits and merges, encode and decode time, and the round trip (pass, or the failure's
+// cancel; one table row per coder: connectivity and geometry bits per vertex, the bytes of the
+// raw attribute section (properties, vt/vn, groups, comments: the same for every coder) and of
+// the whole file, splits and merges, encode and decode time, and the round trip (pass, or the failure's
 // message). The selected coder's file can be saved.
 
 #include <QWidget>
@@ -24,6 +25,21 @@ class QSpinBox;
 class QTableWidget;
 
 namespace ps::gui {
+
+// The table's columns.
+enum CompressionColumn {
+  kCoderColumn,
+  kConnectivityColumn,
+  kGeometryColumn,
+  kAttributesColumn,
+  kBytesColumn,
+  kSplitsColumn,
+  kMergesColumn,
+  kEncodeColumn,
+  kDecodeColumn,
+  kRoundTripColumn,
+  kCompressionColumns
+};
 
 class CompressionPanel : public QWidget {
   Q_OBJECT

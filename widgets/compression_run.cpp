@@ -60,6 +60,7 @@ CoderResult run_coder(const IndexedMesh& mesh, const CoderSetup& setup, const Ge
   result.connectivity_bits = 8.0 * double(coded.connectivity.size());
   result.label_bits = stats.label_bits;
   result.geometry_bits = stats.geometry.bits;
+  result.attribute_bytes = coded.attributes.size();
   result.total_bytes = bytes->size();
   result.bpv_connectivity = result.connectivity_bits / vertices;
   result.bpv_geometry = result.geometry_bits / vertices;

@@ -32,6 +32,7 @@ struct CoderResult {
   double connectivity_bits = 0;  // 8 * connectivity stream bytes
   double label_bits = 0;
   double geometry_bits = 0;      // 8 * geometry section bytes
+  std::uint64_t attribute_bytes = 0;  // the raw attribute section (`encode --json` attribute_bytes)
   std::uint64_t total_bytes = 0;  // the whole container
   double bpv_connectivity = 0, bpv_geometry = 0, bpv_total = 0;
   std::uint64_t splits = 0, merges = 0;

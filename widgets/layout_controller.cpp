@@ -69,13 +69,23 @@ void LayoutController::setMesh(std::shared_ptr<const IndexedMesh> mesh) {
     range.vertex_begin = requested_vertices_->first;
     range.vertex_end = std::min(requested_vertices_->second, range.vertex_end);
   }
-  requested_faces_.reset();
-  requested_vertices_.reset();
+  if (mesh_ != nullptr) {  // a request waits for a mesh to apply to
+    requested_faces_.reset();
+    requested_vertices_.reset();
+  }
   emit meshChanged();
   emit hoveredChanged(hovered_);
   emit selectedChanged(selected_);
   range_ = {};
   setRange(range);
+  if (mesh_ != nullptr && requested_hover_) {
+    setHovered({requested_hover_->first, std::min<std::uint64_t>(requested_hover_->second, mesh_->face_count())});
+    requested_hover_.reset();
+  }
+  if (mesh_ != nullptr && requested_pick_) {
+    pick(*requested_pick_);  // nothing when the mesh has fewer faces
+    requested_pick_.reset();
+  }
   remeasure();
 }
 
@@ -161,6 +171,12 @@ void LayoutController::reveal(std::uint64_t face) {
     range.vertex_end = range.vertex_begin + n;
   }
   setRange(range);  // clamped to the mesh
+}
+
+void LayoutController::pick(std::uint64_t face) {
+  if (mesh_ == nullptr || face >= mesh_->face_count()) return;
+  setSelected({face, face + 1});
+  reveal(face);
 }
 
 void LayoutController::setImageSize(QSize size) {

@@ -66,6 +66,13 @@ class LayoutController : public QObject {
   // vertices' rows are in it, centring what was outside; nothing when they already are. A face
   // picked in 3D is then marked even when the diagram was zoomed elsewhere.
   void reveal(std::uint64_t face);
+  // What a click on face f in the 3D view does: f selected, and revealed in the diagram.
+  void pick(std::uint64_t face);
+  // The face the next mesh opens picked, when it has it (after any requested range; the
+  // command line's --select-face). Forgotten once a mesh is set.
+  void setRequestedPick(std::optional<std::uint64_t> face) { requested_pick_ = face; }
+  // Faces the next mesh opens hovered, as if the cursor rested on their column (--hover-faces).
+  void setRequestedHover(std::optional<FaceSpan> faces) { requested_hover_ = faces; }
 
   // The diagram's pixel size: images are rendered at it.
   void setImageSize(QSize size);
@@ -113,6 +120,8 @@ class LayoutController : public QObject {
   QImage image_;
   LayoutRange image_range_;
   std::optional<FaceSpan> requested_faces_, requested_vertices_;
+  std::optional<std::uint64_t> requested_pick_;
+  std::optional<FaceSpan> requested_hover_;
   FaceSpan hovered_{0, 0}, selected_{0, 0};
   LayoutRenderJob* render_job_;
   MetricsJob* metrics_job_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "widgets/layout_render_job.h"
+#include "widgets/number_text.h"
 
 namespace ps::gui {
 
@@ -28,10 +29,10 @@ LayoutMeasurement measure_layout(const IndexedMesh& mesh, QSize diagram_size) {
 std::vector<MetricRow> metric_rows(const LayoutQuality& q) {
   const StreamMetrics& m = q.stream;
   auto count = [](const char* name, std::uint64_t value) {
-    return MetricRow{QString::fromLatin1(name), double(value), QString::number(qulonglong(value)), true};
+    return MetricRow{QString::fromLatin1(name), double(value), count_text(value), true};
   };
   auto real = [](const char* name, double value, int decimals) {
-    return MetricRow{QString::fromLatin1(name), value, QString::number(value, 'f', decimals), true, decimals};
+    return MetricRow{QString::fromLatin1(name), value, decimal_text(value, decimals), true, decimals};
   };
   return {
       MetricRow{QStringLiteral("compact"), m.compact ? 1.0 : 0.0, m.compact ? QStringLiteral("yes") : QStringLiteral("no"),

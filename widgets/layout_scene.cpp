@@ -123,9 +123,12 @@ bool LayoutScene::eventFilter(QObject* watched, QEvent* event) {
     pressed_ = false;
     if (mouse->button() == Qt::LeftButton && (mouse->pos() - press_).manhattanLength() <= kClickSlop) {
       const std::optional<std::uint64_t> face = pickAt(mouse->pos());
-      controller_->setSelected(face ? FaceSpan{*face, *face + 1} : FaceSpan{0, 0});
-      if (face) controller_->reveal(*face);
-      if (face) emit facePicked(*face);
+      if (face) {
+        controller_->pick(*face);
+        emit facePicked(*face);
+      } else {
+        controller_->setSelected({0, 0});
+      }
     }
   }
   return false;  // the trackball still sees every event

@@ -9,6 +9,7 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -24,6 +25,7 @@
 
 #include "widgets/layout_inspector.h"
 #include "widgets/mesh_view.h"
+#include "widgets/number_text.h"
 #include "widgets/statistics_job.h"
 #include "widgets/stats_panel.h"
 #include "widgets/traversal_controller.h"
@@ -38,8 +40,6 @@ constexpr int kMaxRecentFiles = 10;
 // time in software rendering), so a mesh this large opens with edges hidden.
 constexpr std::size_t kEdgesByDefaultMaxFaces = 100000;
 const char* const kRecentFilesKey = "recentFiles";
-
-QString count(std::size_t n) { return QLocale(QLocale::English).toString(qulonglong(n)); }
 
 }  // namespace
 
@@ -172,8 +172,7 @@ void MainWindow::createActions() {
   };
   for (const auto& entry : kColourings) {
     QAction* action = colouring->addAction(tr(entry.text));
-    // The toolbar's buttons say it shorter ("By Face &Order (layout)" -> "Face Order"), so the
-    // views' buttons fit beside them at 1280 pixels.
+    // The toolbar's buttons say it shorter ("By Face &Order (layout)" -> "Face Order").
     action->setIconText(action->text().remove(QLatin1Char('&')).remove(QStringLiteral("By ")).remove(QStringLiteral(" (layout)")));
     action->setCheckable(true);
     action->setShortcut(entry.key);
@@ -199,8 +198,11 @@ void MainWindow::createActions() {
                 {QT_TR_NOOP("&Compression View"), InspectorView::compression, int(Qt::CTRL) | int(Qt::Key_5)}};
   for (const auto& entry : kViews) {
     QAction* action = view->addAction(tr(entry.text));
+    action->setIconText(action->text().remove(QLatin1Char('&')).remove(QStringLiteral(" View")));
     action->setCheckable(true);
     action->setShortcut(QKeySequence(entry.key));
+    action->setToolTip(QStringLiteral("%1 (%2)").arg(action->text().remove(QLatin1Char('&')),
+                                                     action->shortcut().toString(QKeySequence::NativeText)));
     action->setData(int(entry.view));
     action->setChecked(entry.view == view_mode_);
     view_group_->addAction(action);
@@ -232,8 +234,14 @@ void MainWindow::createActions() {
   tools->addAction(borders);
   tools->addSeparator();
   for (QAction* action : colouring_group_->actions()) tools->addAction(action);
-  tools->addSeparator();
-  for (QAction* action : view_group_->actions()) tools->addAction(action);
+  // The view switches on a row of their own, like tabs: all five visible at 1280 pixels,
+  // beside the eleven buttons above (one row of all of them overflowed into the "»" menu).
+  addToolBarBreak(Qt::TopToolBarArea);
+  QToolBar* views = addToolBar(tr("Views"));
+  views->setObjectName(QStringLiteral("views toolbar"));
+  views->setMovable(false);
+  views->addWidget(new QLabel(tr("  View: "), views));
+  for (QAction* action : view_group_->actions()) views->addAction(action);
   rebuildRecentMenu();
 }
 
@@ -460,7 +468,7 @@ void MainWindow::onLoaded(const LoadedModel& model) {
   addRecentFile(QFileInfo(model.path).absoluteFilePath());
   updateTitle();
   QString message = tr("%1: %2 vertices, %3 faces (%4), read in %5 ms")
-                        .arg(shown_name_, count(model.mesh->vertex_count()), count(model.mesh->face_count()),
+                        .arg(shown_name_, count_text(model.mesh->vertex_count()), count_text(model.mesh->face_count()),
                              model.format)
                         .arg(model.elapsed_ms);
   if (!model.warnings.isEmpty()) message += tr(", %n warning(s) (see Statistics)", nullptr, int(model.warnings.size()));

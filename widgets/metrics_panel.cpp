@@ -3,21 +3,28 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
 #include "widgets/metrics_job.h"
+#include "widgets/number_text.h"
 #include "widgets/width_plot.h"
 
 namespace ps::gui {
 namespace {
 
-QString number(std::uint64_t v) { return QString::number(qulonglong(v)); }
-QString number(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
-QString boolean(bool v) { return v ? QStringLiteral("true") : QStringLiteral("false"); }
+StreamMetricRow count(const char* key, const char* label, std::uint64_t v) {
+  return {QLatin1String(key), QLatin1String(label), count_text(v), QVariant::fromValue(qulonglong(v))};
+}
+// Averages: one decimal is what a reader compares; the exact value is in the tooltip.
+StreamMetricRow average(const char* key, const char* label, double v) {
+  return {QLatin1String(key), QLatin1String(label), decimal_text(v, 1), QVariant(v)};
+}
+StreamMetricRow boolean(const char* key, const char* label, bool v) {
+  return {QLatin1String(key), QLatin1String(label), v ? QStringLiteral("true") : QStringLiteral("false"), QVariant(v)};
+}
 
 // Bucket k of the lifetime histogram: 0 for k = 0, else [2^(k-1), 2^k).
 QString bucket_label(std::size_t k) {
@@ -29,32 +36,34 @@ QString bucket_label(std::size_t k) {
 }  // namespace
 
 std::vector<StreamMetricRow> stream_metric_rows(const StreamMetrics& m) {
+  const QString order = QString::fromUtf8(stream_order_name(m.order).data(), int(stream_order_name(m.order).size()));
   std::vector<StreamMetricRow> rows = {
-      {QStringLiteral("vertices"), QStringLiteral("vertices"), number(m.vertices)},
-      {QStringLiteral("faces"), QStringLiteral("faces"), number(m.faces)},
-      {QStringLiteral("order"), QStringLiteral("order"), QString::fromUtf8(stream_order_name(m.order).data(), int(stream_order_name(m.order).size()))},
-      {QStringLiteral("compact"), QStringLiteral("compact"), boolean(m.compact)},
-      {QStringLiteral("width"), QStringLiteral("width"), number(m.width)},
-      {QStringLiteral("width_avg"), QStringLiteral("width, average"), number(m.width_avg)},
-      {QStringLiteral("front_span"), QStringLiteral("front span"), number(m.front_span)},
-      {QStringLiteral("front_span_avg"), QStringLiteral("front span, average"), number(m.front_span_avg)},
-      {QStringLiteral("vertex_span_max"), QStringLiteral("vertex span, max"), number(m.vertex_span_max)},
-      {QStringLiteral("vertex_span_avg"), QStringLiteral("vertex span, average"), number(m.vertex_span_avg)},
-      {QStringLiteral("triangle_span_max"), QStringLiteral("triangle span, max"), number(m.triangle_span_max)},
-      {QStringLiteral("triangle_span_avg"), QStringLiteral("triangle span, average"), number(m.triangle_span_avg)},
-      {QStringLiteral("triangle_width"), QStringLiteral("triangle width"), number(m.triangle_width)},
-      {QStringLiteral("skips"), QStringLiteral("skips"), number(m.skips)},
-      {QStringLiteral("skip_length_avg"), QStringLiteral("skip length, average"), number(m.skip_length_avg)},
-      {QStringLiteral("skip_length_max"), QStringLiteral("skip length, max"), number(m.skip_length_max)},
-      {QStringLiteral("skip_overlap_max"), QStringLiteral("skip overlap, max"), number(m.skip_overlap_max)},
-      {QStringLiteral("lifetime_max"), QStringLiteral("vertex lifetime, max"), number(m.lifetime_max)},
-      {QStringLiteral("lifetime_avg"), QStringLiteral("vertex lifetime, average"), number(m.lifetime_avg)},
-      {QStringLiteral("unreferenced_vertices"), QStringLiteral("unreferenced vertices"), number(m.unreferenced_vertices)},
-      {QStringLiteral("vertex_compact"), QStringLiteral("vertex compact"), boolean(m.vertex_compact)},
-      {QStringLiteral("finalize_compact"), QStringLiteral("finalize compact"), boolean(m.finalize_compact)},
+      count("vertices", "vertices", m.vertices),
+      count("faces", "faces", m.faces),
+      {QStringLiteral("order"), QStringLiteral("order"), order, QVariant(order)},
+      boolean("compact", "compact", m.compact),
+      count("width", "width", m.width),
+      average("width_avg", "width, average", m.width_avg),
+      count("front_span", "front span", m.front_span),
+      average("front_span_avg", "front span, average", m.front_span_avg),
+      count("vertex_span_max", "vertex span, max", m.vertex_span_max),
+      average("vertex_span_avg", "vertex span, average", m.vertex_span_avg),
+      count("triangle_span_max", "triangle span, max", m.triangle_span_max),
+      average("triangle_span_avg", "triangle span, average", m.triangle_span_avg),
+      count("triangle_width", "triangle width", m.triangle_width),
+      count("skips", "skips", m.skips),
+      average("skip_length_avg", "skip length, average", m.skip_length_avg),
+      count("skip_length_max", "skip length, max", m.skip_length_max),
+      count("skip_overlap_max", "skip overlap, max", m.skip_overlap_max),
+      count("lifetime_max", "vertex lifetime, max", m.lifetime_max),
+      average("lifetime_avg", "vertex lifetime, average", m.lifetime_avg),
+      count("unreferenced_vertices", "unreferenced vertices", m.unreferenced_vertices),
+      boolean("vertex_compact", "vertex compact", m.vertex_compact),
+      boolean("finalize_compact", "finalize compact", m.finalize_compact),
   };
   for (std::size_t k = 0; k < m.lifetime_histogram.size(); ++k)
-    rows.push_back({QStringLiteral("lifetime_histogram[%1]").arg(k), bucket_label(k), number(m.lifetime_histogram[k])});
+    rows.push_back({QStringLiteral("lifetime_histogram[%1]").arg(k), bucket_label(k), count_text(m.lifetime_histogram[k]),
+                    QVariant::fromValue(qulonglong(m.lifetime_histogram[k]))});
   return rows;
 }
 
@@ -106,7 +115,7 @@ MetricsPanel::MetricsPanel(MetricsJob* job, QWidget* parent)
   });
   connect(job_, &MetricsJob::progressChanged, this, [this](std::uint64_t done, std::uint64_t faces) {
     progress_->setValue(faces == 0 ? 0 : int(1000.0 * double(done) / double(faces)));
-    progress_->setFormat(tr("measuring: %1 of %2 faces").arg(done).arg(faces));
+    progress_->setFormat(tr("measuring: %1 of %2 faces").arg(count_text(done), count_text(faces)));
   });
   const auto idle = [this] {
     progress_->hide();
@@ -141,6 +150,8 @@ void MetricsPanel::setMetrics(const StreamMetrics& metrics) {
     label->setData(Qt::UserRole, rows[i].key);
     label->setToolTip(rows[i].key);
     auto* value = new QTableWidgetItem(rows[i].value);
+    value->setData(kExactValueRole, rows[i].exact);
+    if (rows[i].exact.userType() == QMetaType::Double) value->setToolTip(exact_text(rows[i].exact.toDouble()));
     value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     table_->setItem(int(i), 0, label);
     table_->setItem(int(i), 1, value);

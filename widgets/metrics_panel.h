@@ -4,7 +4,9 @@
 // vertex lifetimes and their histogram, compactness, order) as a table, the width along the
 // stream as a plot, and the measuring pass's progress with a Cancel button. The table holds
 // the values `polystream metrics --json` prints for the file, under the same keys (each row's
-// key is its Qt::UserRole data), doubles in their shortest round-trip form.
+// key is its Qt::UserRole data). The value column shows counts with thousands separators and
+// averages with one decimal; the exact number is the value item's kExactValueRole data (and its
+// tooltip, in shortest round-trip form), so nothing is lost to the rounding of the text.
 
 #include <QString>
 #include <QVariant>
@@ -24,10 +26,14 @@ namespace ps::gui {
 class MetricsJob;
 class WidthPlot;
 
+// The value item's role holding the exact value (a double, an unsigned count, a bool or a string).
+constexpr int kExactValueRole = Qt::UserRole + 1;
+
 struct StreamMetricRow {
-  QString key;    // as in `polystream metrics --json`; "lifetime_histogram[k]" for bucket k
-  QString label;  // what the table shows
-  QString value;  // the value as text
+  QString key;     // as in `polystream metrics --json`; "lifetime_histogram[k]" for bucket k
+  QString label;   // what the table shows
+  QString value;   // the value as shown
+  QVariant exact;  // the value itself
 };
 std::vector<StreamMetricRow> stream_metric_rows(const StreamMetrics& metrics);
 

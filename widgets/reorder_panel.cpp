@@ -13,6 +13,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+
+#include "widgets/number_text.h"
 
 namespace ps::gui {
 namespace {
@@ -35,8 +38,8 @@ QString change_text(const MetricRow& before, const MetricRow& after) {
   if (delta == 0) return QStringLiteral("=");
   QString text = (delta > 0 ? QStringLiteral("+") : QString()) +
                  (after.value == std::floor(after.value) && before.value == std::floor(before.value)
-                      ? QString::number(qlonglong(delta))
-                      : QString::number(delta, 'f', after.decimals));
+                      ? signed_count_text(std::int64_t(delta))
+                      : decimal_text(delta, after.decimals));
   if (before.value != 0) text += QStringLiteral(" (%1%)").arg(100.0 * delta / before.value, 0, 'f', 0);
   return text;
 }

@@ -8,16 +8,17 @@
 
 #include <map>
 
+#include "widgets/number_text.h"
+
 namespace ps::gui {
 namespace {
 
-QString count(std::uint64_t n) { return QLocale(QLocale::English).toString(static_cast<qulonglong>(n)); }
 
 QString count_with_share(std::uint64_t n, std::uint64_t total) {
-  if (total == 0) return count(n);
+  if (total == 0) return count_text(n);
   const double percent = 100.0 * double(n) / double(total);
-  if (n > 0 && percent < 0.05) return QStringLiteral("%1 (<0.1%)").arg(count(n));
-  return QStringLiteral("%1 (%2%)").arg(count(n)).arg(percent, 0, 'f', 1);
+  if (n > 0 && percent < 0.05) return QStringLiteral("%1 (<0.1%)").arg(count_text(n));
+  return QStringLiteral("%1 (%2%)").arg(count_text(n)).arg(percent, 0, 'f', 1);
 }
 
 // The rows core/analysis fills, in display order (the histogram row among them).
@@ -70,9 +71,9 @@ void StatsPanel::setMesh(const IndexedMesh& mesh, const QString& source, const Q
   const QString name = QFileInfo(source).fileName();
   addRow(tr("Source"), name.isEmpty() ? source : name)->setToolTip(1, source);
   if (!format.isEmpty()) addRow(tr("Format"), format);
-  addRow(tr("Vertices"), count(mesh.vertex_count()));
-  addRow(tr("Faces"), count(mesh.face_count()));
-  addRow(tr("Corners"), count(mesh.corner_count()));
+  addRow(tr("Vertices"), count_text(mesh.vertex_count()));
+  addRow(tr("Faces"), count_text(mesh.face_count()));
+  addRow(tr("Corners"), count_text(mesh.corner_count()));
 
   // Every degree present, exactly, in increasing order.
   std::map<std::size_t, std::size_t> histogram;
@@ -88,8 +89,8 @@ void StatsPanel::setMesh(const IndexedMesh& mesh, const QString& source, const Q
   }
 
   // What else the file carried, as the mesh model keeps it.
-  if (!mesh.texcoords.empty()) addRow(tr("Texture coordinates"), count(mesh.texcoords.values.size()));
-  if (!mesh.corner_normals.empty()) addRow(tr("Corner normals"), count(mesh.corner_normals.values.size()));
+  if (!mesh.texcoords.empty()) addRow(tr("Texture coordinates"), count_text(mesh.texcoords.values.size()));
+  if (!mesh.corner_normals.empty()) addRow(tr("Corner normals"), count_text(mesh.corner_normals.values.size()));
   auto names = [](const std::vector<PropertyColumn>& columns) {
     QStringList list;
     for (const PropertyColumn& column : columns) list << QString::fromStdString(column.spec.name);
@@ -97,10 +98,10 @@ void StatsPanel::setMesh(const IndexedMesh& mesh, const QString& source, const Q
   };
   if (!mesh.vertex_properties.empty()) addRow(tr("Vertex properties"), names(mesh.vertex_properties));
   if (!mesh.face_properties.empty()) addRow(tr("Face properties"), names(mesh.face_properties));
-  if (!mesh.groups.empty()) addRow(tr("Face groups"), count(mesh.groups.size()));
+  if (!mesh.groups.empty()) addRow(tr("Face groups"), count_text(mesh.groups.size()));
 
   if (!warnings.isEmpty()) {
-    QTreeWidgetItem* list = addRow(tr("Warnings"), count(std::uint64_t(warnings.size())));
+    QTreeWidgetItem* list = addRow(tr("Warnings"), count_text(std::uint64_t(warnings.size())));
     for (int i = 0; i < warnings.size(); ++i) {
       QTreeWidgetItem* item = addRow(QString::number(i + 1), warnings[i], list);
       item->setToolTip(1, warnings[i]);
@@ -118,16 +119,16 @@ void StatsPanel::setValue(const QString& label, const QString& value, bool probl
 }
 
 void StatsPanel::setStatistics(const MeshStatistics& s) {
-  setValue(tr("Edges"), count(s.edges));
-  setValue(tr("Border edges"), count(s.border_edges));
-  setValue(tr("Border loops"), count(s.border_loops));
-  setValue(tr("Components"), count(s.components));
+  setValue(tr("Edges"), count_text(s.edges));
+  setValue(tr("Border edges"), count_text(s.border_edges));
+  setValue(tr("Border loops"), count_text(s.border_loops));
+  setValue(tr("Components"), count_text(s.components));
   setValue(tr("Genus"), QString::number(s.genus));
-  setValue(tr("Non-manifold edges"), count(s.nonmanifold_edges), s.nonmanifold_edges > 0);
-  setValue(tr("Non-manifold vertices"), count(s.nonmanifold_vertices), s.nonmanifold_vertices > 0);
-  setValue(tr("Degenerate faces"), count(s.degenerate_faces), s.degenerate_faces > 0);
-  setValue(tr("Duplicate faces"), count(s.duplicate_faces), s.duplicate_faces > 0);
-  setValue(tr("Unreferenced vertices"), count(s.unreferenced_vertices), s.unreferenced_vertices > 0);
+  setValue(tr("Non-manifold edges"), count_text(s.nonmanifold_edges), s.nonmanifold_edges > 0);
+  setValue(tr("Non-manifold vertices"), count_text(s.nonmanifold_vertices), s.nonmanifold_vertices > 0);
+  setValue(tr("Degenerate faces"), count_text(s.degenerate_faces), s.degenerate_faces > 0);
+  setValue(tr("Duplicate faces"), count_text(s.duplicate_faces), s.duplicate_faces > 0);
+  setValue(tr("Unreferenced vertices"), count_text(s.unreferenced_vertices), s.unreferenced_vertices > 0);
 
   QTreeWidgetItem* degrees = find(tr("Vertex degrees"));
   if (degrees == nullptr) return;

@@ -1,17 +1,19 @@
 // polystream-gui [FILE] [--view mesh|traversal|layout|reorder|compression] [--coder C] [--focus F]
 //                [--direction D] [--step K] [--faces B:E] [--vertices B:E] [--order stored|compact]
+//                [--select-face F] [--hover-faces B:E]
 //                [--method M [--apply]] [--bits B | --lossless]
 //                [--colouring degree|order|uniform|vertex-order|vertex-span] [--screenshot OUT.png] [--size WxH]
 //
 // Opens FILE (by default a teaching mesh shipped in resources/meshes) in the main window, in
 // the mesh view or the traversal view (coder C, the degree coder's focus strategy F, encoding
 // or decoding, K steps applied), the layout view (the diagram zoomed to faces B:E and vertices
-// B:E, "B:" for the rest; rows as stored or in first-use order), the reorder view (method M previewed) or the compression view
+// B:E, "B:" for the rest; rows as stored or in first-use order; face F picked as a click in 3D
+// picks it, faces B:E hovered), the reorder view (method M previewed) or the compression view
 // (every coder at B bits). Interactively, what --view and --colouring do not say comes from the
 // last session's settings. With --screenshot it renders that state at --size (default
 // 1280x800) into OUT.png and exits: 0 when the image was written, 1 with a message on stderr
-// when the file cannot be read, the coder fails, K is beyond the trace or the image cannot be
-// written. That batch mode is how the GUI is tested without a person.
+// when the file cannot be read, the coder fails, K is beyond the trace, F beyond the faces or
+// the image cannot be written. That batch mode is how the GUI is tested without a person.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -131,9 +133,16 @@ int main(int argc, char** argv) {
   const QCommandLineOption order_option(QStringLiteral("order"),
                                         QStringLiteral("Layout view: rows in the vertex order as stored (default) or compact (first use)."),
                                         QStringLiteral("O"), QStringLiteral("stored"));
+  const QCommandLineOption select_option(
+      QStringLiteral("select-face"),
+      QStringLiteral("Layout view: face F picked, as a click on it in 3D (selected, its column and rows marked)."),
+      QStringLiteral("F"));
+  const QCommandLineOption hover_option(QStringLiteral("hover-faces"),
+                                        QStringLiteral("Layout view: faces B to E-1 hovered, as the cursor on their column."),
+                                        QStringLiteral("B:E"));
   for (const QCommandLineOption* option : {&screenshot_option, &size_option, &colouring_option, &view_option, &coder_option,
                                            &focus_option, &direction_option, &step_option, &method_option, &bits_option,
-                                           &lossless_option, &apply_option, &faces_option, &vertices_option, &order_option})
+                                           &lossless_option, &apply_option, &faces_option, &vertices_option, &order_option, &select_option, &hover_option})
     parser.addOption(*option);
   parser.process(app);
 
@@ -151,12 +160,22 @@ int main(int argc, char** argv) {
              .arg(colouring_name));
     return 1;
   }
-  std::optional<ps::gui::FaceSpan> faces, vertices;
-  for (const auto& [option, span] : {std::pair{&faces_option, &faces}, std::pair{&vertices_option, &vertices}}) {
+  std::optional<ps::gui::FaceSpan> faces, vertices, hovered;
+  for (const auto& [option, span] : {std::pair{&faces_option, &faces}, std::pair{&vertices_option, &vertices},
+                                     std::pair{&hover_option, &hovered}}) {
     if (!parser.isSet(*option)) continue;
     *span = parse_span(parser.value(*option));
     if (!*span) {
       fail(QStringLiteral("--%1: expected B:E with E > B, or B:, got \"%2\"").arg(option->names().front(), parser.value(*option)));
+      return 1;
+    }
+  }
+  std::optional<std::uint64_t> picked;
+  if (parser.isSet(select_option)) {
+    bool face_ok = false;
+    picked = parser.value(select_option).toULongLong(&face_ok);
+    if (!face_ok) {
+      fail(QStringLiteral("--select-face: expected a face number, got \"%1\"").arg(parser.value(select_option)));
       return 1;
     }
   }
@@ -235,6 +254,18 @@ int main(int argc, char** argv) {
   if (!screenshot.isEmpty() || parser.isSet(colouring_option)) window.setColouring(*colouring);
   window.traversal()->setSettings(settings);
   window.layout()->controller()->setRequestedRange(faces, vertices);
+  window.layout()->controller()->setRequestedHover(hovered);
+  window.layout()->controller()->setRequestedPick(picked);
+  // A face the mesh does not have is an error, as a step beyond the trace is.
+  QObject::connect(&window, &ps::gui::MainWindow::meshShown, &app, [&, checked = false]() mutable {
+    if (checked || !picked) return;
+    checked = true;
+    const std::size_t count = window.shownMesh() ? window.shownMesh()->face_count() : 0;
+    if (*picked >= count) {
+      fail(QStringLiteral("--select-face %1: the mesh has %2 faces").arg(*picked).arg(count));
+      if (!screenshot.isEmpty()) QApplication::exit(1);
+    }
+  });
   window.layout()->controller()->setOrder(order == QLatin1String("compact") ? ps::gui::LayoutOrder::compact
                                                                             : ps::gui::LayoutOrder::stored);
   if (method) {

@@ -97,7 +97,7 @@ class CompressionViewTest : public QObject {
     for (std::size_t r = 0; r < results.size(); ++r) {
       const ps::gui::CoderResult& result = results[r];
       QVERIFY2(result.round_trip, qPrintable(result.message));
-      QCOMPARE(panel.table()->item(int(r), 8)->text(), QStringLiteral("pass"));
+      QCOMPARE(panel.table()->item(int(r), ps::gui::kRoundTripColumn)->text(), QStringLiteral("pass"));
       // The command line encodes with the default focus only.
       if (result.setup.coder == ps::ConnectivityCoder::degree &&
           result.setup.focus != ps::ConnectivityOptions::Focus::zero_or_one_slot)
@@ -115,6 +115,7 @@ class CompressionViewTest : public QObject {
       QCOMPARE(result.label_bits, cli.value(QStringLiteral("label_bits")).toDouble());
       QCOMPARE(result.geometry_bits, cli.value(QStringLiteral("geometry_bits")).toDouble());
       QCOMPARE(qint64(result.total_bytes), integer(cli, "total_bytes"));
+      QCOMPARE(qint64(result.attribute_bytes), integer(cli, "attribute_bytes"));
       QCOMPARE(result.bpv_connectivity, cli.value(QStringLiteral("bpv_connectivity")).toDouble());
       QCOMPARE(result.bpv_geometry, cli.value(QStringLiteral("bpv_geometry")).toDouble());
       QCOMPARE(result.bpv_total, cli.value(QStringLiteral("bpv_total")).toDouble());
@@ -126,12 +127,46 @@ class CompressionViewTest : public QObject {
       const QByteArray bytes = file.readAll();
       QCOMPARE(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), *result.bytes);
       // And the table shows these numbers.
-      QCOMPARE(panel.table()->item(int(r), 1)->text(), QString::number(result.bpv_connectivity, 'f', 3));
-      QCOMPARE(panel.table()->item(int(r), 3)->text(), QString::number(qulonglong(result.total_bytes)));
+      const QLocale english(QLocale::English);
+      QCOMPARE(panel.table()->item(int(r), ps::gui::kConnectivityColumn)->text(), QString::number(result.bpv_connectivity, 'f', 3));
+      QCOMPARE(panel.table()->item(int(r), ps::gui::kAttributesColumn)->text(), english.toString(qulonglong(result.attribute_bytes)));
+      QCOMPARE(panel.table()->item(int(r), ps::gui::kBytesColumn)->text(), english.toString(qulonglong(result.total_bytes)));
       ++compared;
     }
     QCOMPARE(compared, 5);
     QVERIFY(panel.messageLabel()->text().contains(QStringLiteral("all round trips pass")));
+  }
+
+  // A mesh with every kind of attribute: its raw attribute section is the CLI's attribute_bytes,
+  // in its own column and named in the status line.
+  void attributeBytesAreShownApart() {
+    const QString input = QStringLiteral(POLYSTREAM_TEST_DATA "/compress/decorated.ply");
+    ps::gui::CompressionPanel panel;
+    panel.setMesh(load(input), QStringLiteral("decorated.ply"));
+    QVERIFY(wait_results(panel));
+    const QJsonObject cli = cli_json({QStringLiteral("encode"), input, temp_.filePath(QStringLiteral("decorated.psc")),
+                                      QStringLiteral("--bits"), QStringLiteral("12"), QStringLiteral("--json")});
+    QVERIFY(!cli.isEmpty());
+    const qint64 attributes = integer(cli, "attribute_bytes");
+    QVERIFY(attributes > 100);
+    for (int r = 0; r < panel.table()->rowCount(); ++r) {
+      QCOMPARE(qint64(panel.results()[std::size_t(r)].attribute_bytes), attributes);
+      QCOMPARE(panel.table()->item(r, ps::gui::kAttributesColumn)->text(), QLocale(QLocale::English).toString(attributes));
+      QVERIFY(panel.results()[std::size_t(r)].total_bytes > std::uint64_t(attributes));
+    }
+    const QString text = panel.messageLabel()->text();
+    QVERIFY2(text.contains(QStringLiteral("Bytes include %1 bytes of raw attributes (nx, ny, nz, red, green, blue, ...)")
+                               .arg(QLocale(QLocale::English).toString(attributes))),
+             qPrintable(text));
+
+    ps::gui::CompressionPanel plain;
+    plain.setMesh(load(teaching("teaching-cube.obj")), QStringLiteral("cube"));
+    QVERIFY(wait_results(plain));
+    // The cube file's only attributes are its comment lines.
+    const std::uint64_t comments = plain.results().front().attribute_bytes;
+    QVERIFY(comments > 0 && comments < 200);
+    QVERIFY2(plain.messageLabel()->text().endsWith(QStringLiteral(" Bytes include %1 bytes of raw attributes (comments), stored uncoded by every coder.").arg(comments)),
+             qPrintable(plain.messageLabel()->text()));
   }
 
   // The torus has a handle: every coder reports its merge.
@@ -158,8 +193,8 @@ class CompressionViewTest : public QObject {
     window.openFile(teaching("teaching-cube.obj"));
     QVERIFY(wait_results(*panel));
     for (int r = 0; r < panel->table()->rowCount(); ++r) {
-      QCOMPARE(panel->table()->item(r, 8)->text(), QStringLiteral("FAIL"));
-      QVERIFY(panel->table()->item(r, 8)->toolTip().startsWith(QStringLiteral("the decoded mesh differs: ")));
+      QCOMPARE(panel->table()->item(r, ps::gui::kRoundTripColumn)->text(), QStringLiteral("FAIL"));
+      QVERIFY(panel->table()->item(r, ps::gui::kRoundTripColumn)->toolTip().startsWith(QStringLiteral("the decoded mesh differs: ")));
     }
     QVERIFY(!panel->results().front().round_trip);
     const QString text = panel->messageLabel()->text();

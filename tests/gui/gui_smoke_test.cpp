@@ -6,7 +6,9 @@
 // renderer with exit code 1 on a bad file.
 #include <QtTest>
 
+#include <QLabel>
 #include <QMimeData>
+#include <QToolBar>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QVTKOpenGLNativeWidget.h>
@@ -453,6 +455,35 @@ class GuiSmokeTest : public QObject {
     const QRect view_rect(window.view()->mapTo(&window, QPoint(0, 0)), window.view()->size());
     const double share = mesh_pixel_share(image, QRect(view_rect.topLeft(), QSize(view_rect.width() * 3 / 4, view_rect.height())));
     QVERIFY2(share > 0.1, qPrintable(QString::number(share)));
+  }
+
+  // At 1280x800 every toolbar button is on screen: none pushed into the "»" overflow menu
+  // (the five view switches once were), and the views have their own toolbar.
+  void everyToolbarButtonIsVisibleAt1280() {
+    ps::gui::MainWindow window;
+    window.setInteractive(false);
+    window.resize(1280, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCoreApplication::processEvents();
+    int buttons = 0;
+    QStringList views;
+    for (QToolBar* bar : window.findChildren<QToolBar*>()) {
+      QVERIFY(bar->isVisible());
+      for (QAction* action : bar->actions()) {
+        QWidget* widget = bar->widgetForAction(action);
+        if (action->isSeparator() || widget == nullptr || qobject_cast<QLabel*>(widget)) continue;
+        QVERIFY2(widget->isVisible(), qPrintable(action->iconText()));
+        QVERIFY2(bar->rect().contains(widget->geometry()), qPrintable(action->iconText()));
+        QVERIFY2(window.rect().contains(QRect(widget->mapTo(&window, QPoint(0, 0)), widget->size())),
+                 qPrintable(action->iconText()));
+        ++buttons;
+        if (bar->objectName() == QLatin1String("views toolbar")) views << action->iconText();
+      }
+    }
+    QCOMPARE(views, QStringList({QStringLiteral("Mesh"), QStringLiteral("Traversal"), QStringLiteral("Layout"),
+                                 QStringLiteral("Reorder"), QStringLiteral("Compression")}));
+    QCOMPARE(buttons, 15);
   }
 
   void mainWindowOpensFiles() {

@@ -172,9 +172,17 @@ class LayoutViewTest : public QObject {
     ps::gui::MainWindow window;
     QVERIFY(open_layout(window, path));
     QTableWidget* table = window.layout()->panel()->metrics()->table();
+    // Per key: the text shown and the exact value behind it.
     QHash<QString, QString> shown;
-    for (int row = 0; row < table->rowCount(); ++row)
-      shown.insert(table->item(row, 0)->data(Qt::UserRole).toString(), table->item(row, 1)->text());
+    QHash<QString, QVariant> exact;
+    QHash<QString, QString> tooltip;
+    for (int row = 0; row < table->rowCount(); ++row) {
+      const QString key = table->item(row, 0)->data(Qt::UserRole).toString();
+      shown.insert(key, table->item(row, 1)->text());
+      exact.insert(key, table->item(row, 1)->data(ps::gui::kExactValueRole));
+      tooltip.insert(key, table->item(row, 1)->toolTip());
+    }
+    const QLocale english(QLocale::English);
     int compared = 0;
     for (auto it = json.begin(); it != json.end(); ++it) {
       const QString key = it.key();
@@ -184,7 +192,8 @@ class LayoutViewTest : public QObject {
         for (int k = 0; k < buckets.size(); ++k) {
           const QString bucket = QStringLiteral("lifetime_histogram[%1]").arg(k);
           QVERIFY2(shown.contains(bucket), qPrintable(bucket));
-          QCOMPARE(shown[bucket].toLongLong(), qint64(buckets[k].toDouble()));
+          QCOMPARE(exact[bucket].toULongLong(), qulonglong(buckets[k].toDouble()));
+          QCOMPARE(shown[bucket], english.toString(qulonglong(buckets[k].toDouble())));
           ++compared;
         }
         QVERIFY(!shown.contains(QStringLiteral("lifetime_histogram[%1]").arg(buckets.size())));
@@ -194,12 +203,19 @@ class LayoutViewTest : public QObject {
       const QString text = shown[key];
       if (it.value().isBool()) {
         QCOMPARE(text, it.value().toBool() ? QStringLiteral("true") : QStringLiteral("false"));
+        QCOMPARE(exact[key].toBool(), it.value().toBool());
       } else if (it.value().isString()) {
         QCOMPARE(text, it.value().toString());
       } else {
-        bool ok = false;
-        QCOMPARE(text.toDouble(&ok), it.value().toDouble());  // exact: shortest round-trip text
-        QVERIFY(ok);
+        const double value = it.value().toDouble();
+        QCOMPARE(exact[key].toDouble(), value);  // exact, whatever the text rounds to
+        if (key.endsWith(QLatin1String("_avg"))) {
+          QCOMPARE(text, english.toString(value, 'f', 1));  // averages: one decimal
+          QCOMPARE(tooltip[key].toDouble(), value);  // and the exact value in the tooltip
+        } else {
+          QCOMPARE(exact[key].userType(), int(QMetaType::ULongLong));  // counts stay integers
+          QCOMPARE(text, english.toString(qulonglong(value)));
+        }
       }
       ++compared;
     }

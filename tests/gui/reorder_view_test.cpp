@@ -167,8 +167,8 @@ class ReorderViewTest : public QObject {
         {"triangle span max", "triangle_span_max"}, {"triangle width", "triangle_width"}, {"skips", "skips"},
         {"vertex lifetime max", "lifetime_max"}};
     for (const auto& [row, key] : rows) {
-      QCOMPARE(cell(table, QLatin1String(row), 1), QString::number(before.value(QLatin1String(key)).toVariant().toLongLong()));
-      QCOMPARE(cell(table, QLatin1String(row), 2), QString::number(after.value(QLatin1String(key)).toVariant().toLongLong()));
+      QCOMPARE(cell(table, QLatin1String(row), 1), QLocale(QLocale::English).toString(before.value(QLatin1String(key)).toVariant().toULongLong()));
+      QCOMPARE(cell(table, QLatin1String(row), 2), QLocale(QLocale::English).toString(after.value(QLatin1String(key)).toVariant().toULongLong()));
     }
     QCOMPARE(cell(table, QStringLiteral("ACMR"), 2), QString::number(after.value(QStringLiteral("acmr")).toDouble(), 'f', 3));
     QCOMPARE(cell(table, QStringLiteral("compact"), 2), after.value(QStringLiteral("compact")).toBool() ? QStringLiteral("yes") : QStringLiteral("no"));
@@ -196,8 +196,8 @@ class ReorderViewTest : public QObject {
     // After Apply the panel measures the reordered mesh: its "Current" is the preview's "New".
     QSignalSpy ready(window.reorderPanel(), &ps::gui::ReorderPanel::previewReady);
     QVERIFY(ready.wait(60000));
-    QCOMPARE(cell(table, QStringLiteral("width"), 1), QString::number(metrics.value(QStringLiteral("width")).toVariant().toLongLong()));
-    QCOMPARE(cell(table, QStringLiteral("skips"), 1), QString::number(metrics.value(QStringLiteral("skips")).toVariant().toLongLong()));
+    QCOMPARE(cell(table, QStringLiteral("width"), 1), QLocale(QLocale::English).toString(metrics.value(QStringLiteral("width")).toVariant().toULongLong()));
+    QCOMPARE(cell(table, QStringLiteral("skips"), 1), QLocale(QLocale::English).toString(metrics.value(QStringLiteral("skips")).toVariant().toULongLong()));
 
     // Undo: the original, exactly; Redo: the reordered mesh again.
     QVERIFY(window.canUndo() && !window.canRedo());
