@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QPainter>
 #include <QProcess>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -22,6 +23,7 @@
 #include "widgets/compression_panel.h"
 #include "widgets/compression_run.h"
 #include "widgets/main_window.h"
+#include "tests/gui/render_compare.h"
 
 namespace {
 
@@ -263,6 +265,42 @@ class CompressionViewTest : public QObject {
     QVERIFY(panel.results().empty());  // results() is the finished run only
     QVERIFY(wait_results(panel));
     QCOMPARE(panel.table()->rowCount(), int(ps::gui::compression_coders().size()));
+  }
+
+  // A named state against a baseline: the panel alone at a fixed size, the torus at 12 bits;
+  // the encode and decode times vary and are masked. The same mesh at 9 bits must fail.
+  void namedStateMatchesTheBaseline() {
+    using ps::gui::testing::differing_fraction;
+    const QString path = QStringLiteral(POLYSTREAM_TEST_DATA "/gui/compression-torus-12.png");
+    ps::gui::CompressionPanel panel;
+    panel.setFixedSize(760, 360);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    panel.setPrecision(12, false);
+    panel.setMesh(load(teaching("teaching-torus.obj")), QStringLiteral("teaching-torus.obj"));
+    QVERIFY(wait_results(panel));
+    const auto grab = [&panel] {
+      QCoreApplication::processEvents();
+      QImage image = panel.grab().toImage().convertToFormat(QImage::Format_RGB32);
+      QTableWidget* table = panel.table();
+      QPainter painter(&image);
+      for (const int column : {ps::gui::kEncodeColumn, ps::gui::kDecodeColumn}) {
+        const QPoint top = table->viewport()->mapTo(&panel, QPoint(table->columnViewportPosition(column), 0));
+        painter.fillRect(QRect(top, QSize(table->columnWidth(column), table->viewport()->height())), Qt::magenta);
+      }
+      return image;
+    };
+    const QImage image = grab();
+    ps::gui::testing::save_for_inspection(image, QStringLiteral("compression-baseline-actual.png"));
+    const QImage baseline = ps::gui::testing::baseline_image(image, path);
+    QVERIFY2(!baseline.isNull(), qPrintable(path));
+    const double same = differing_fraction(image, baseline, ps::gui::testing::kPixelTolerance);
+    QVERIFY2(same <= ps::gui::testing::kMaxDifferingWidgetFraction, qPrintable(QStringLiteral("%1 of the pixels differ").arg(same)));
+    panel.setPrecision(9, false);
+    QVERIFY(wait_results(panel));
+    const double wrong = differing_fraction(grab(), baseline, ps::gui::testing::kPixelTolerance);
+    qInfo("the baseline state differs from it in %g of the pixels, 9 bits instead of 12 in %g", same, wrong);
+    QVERIFY2(wrong > 2 * ps::gui::testing::kMaxDifferingWidgetFraction, qPrintable(QStringLiteral("9 bits change only %1").arg(wrong)));
   }
 
   void commandLineScreenshotWaitsForTheResults() {

@@ -45,6 +45,8 @@ using ps::gui::Rgb;
 
 using ps::gui::testing::differing_fraction;
 using ps::gui::testing::save_for_inspection;
+using ps::gui::testing::kMaxDifferingFraction;
+using ps::gui::testing::kPixelTolerance;
 
 namespace {
 
@@ -96,8 +98,6 @@ bool wait_current(ps::gui::LayoutController& controller) {
   return controller.isCurrent();
 }
 
-constexpr int kPixelTolerance = 24;
-constexpr double kMaxDifferingFraction = 0.01;
 
 // The named state of the baseline: the torus, faces 10:30, vertices 5:35, face 20 selected,
 // the diagram's plot (the raster and the marks: no text, so no fonts) at a fixed size.

@@ -3,12 +3,24 @@
 // saving renders for a person to look at. Header-only (tests/gui/*.cpp are one test each).
 
 #include <QImage>
+#include <QtGlobal>
 #include <QString>
 
 #include <algorithm>
 #include <cstdlib>
 
 namespace ps::gui::testing {
+
+// The render tests' tolerance: a channel may differ by this much, and this share of the
+// pixels may match nothing (the command line's window lays its 3D view out a pixel
+// differently from the test's, text labels then land on other pixels; a face's worth of
+// pixels is several percent).
+constexpr int kPixelTolerance = 24;
+constexpr double kMaxDifferingFraction = 0.01;
+// Panels grabbed as widgets (QPainter only: tables, text, diagrams; no 3D rendering) have no
+// renderer noise and no layout shift, so their bound is tighter: a table's changed digits are
+// well under 1% of a panel's pixels.
+constexpr double kMaxDifferingWidgetFraction = 0.002;
 
 // Compares two renders: a pixel of `a` matches when a pixel of `b` at most one pixel away
 // has every channel within `tolerance` (llvmpipe's noise and a one-pixel shift of the
@@ -41,6 +53,13 @@ inline double differing_fraction(const QImage& a, const QImage& b, int tolerance
 inline void save_for_inspection(const QImage& image, const QString& name) {
   const QString dir = qEnvironmentVariable("POLYSTREAM_SCREENSHOT_DIR");
   if (!dir.isEmpty()) image.save(dir + QLatin1Char('/') + name);
+}
+
+// The baseline at `path` (rewritten from `image` first when POLYSTREAM_UPDATE_BASELINES is
+// set), as RGB32; null when missing.
+inline QImage baseline_image(const QImage& image, const QString& path) {
+  if (qEnvironmentVariableIsSet("POLYSTREAM_UPDATE_BASELINES")) image.save(path);
+  return QImage(path).convertToFormat(QImage::Format_RGB32);
 }
 
 }  // namespace ps::gui::testing

@@ -12,6 +12,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QPainter>
 #include <QProcess>
 #include <QPushButton>
 #include <QStatusBar>
@@ -36,6 +37,7 @@
 #include "widgets/mesh_history.h"
 #include "widgets/mesh_view.h"
 #include "widgets/reorder_panel.h"
+#include "tests/gui/render_compare.h"
 
 namespace {
 
@@ -374,6 +376,40 @@ class ReorderViewTest : public QObject {
     // The diagrams are there: the current and the new one, and they differ.
     QVERIFY(!panel.currentDiagram()->pixmap(Qt::ReturnByValue).isNull());
     QVERIFY(panel.currentDiagram()->pixmap(Qt::ReturnByValue).toImage() != panel.newDiagram()->pixmap(Qt::ReturnByValue).toImage());
+  }
+
+  // A named state against a baseline: the panel alone at a fixed size, the box with a hole,
+  // Hilbert order previewed (diagrams, metrics and their change); the message line, which
+  // holds the time taken, is masked. The same panel with the bfs order previewed must fail.
+  void namedStateMatchesTheBaseline() {
+    using ps::gui::testing::differing_fraction;
+    const QString path = QStringLiteral(POLYSTREAM_TEST_DATA "/gui/reorder-hole-hilbert.png");
+    ps::gui::ReorderPanel panel;
+    panel.setFixedSize(420, 720);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QSignalSpy ready(&panel, &ps::gui::ReorderPanel::previewReady);
+    panel.setMethod(ps::ReorderMethod::hilbert);
+    panel.setMesh(std::make_shared<ps::IndexedMesh>(load(teaching("teaching-hole.obj"))));
+    QVERIFY(ready.wait(60000));
+    const auto grab = [&panel] {
+      QCoreApplication::processEvents();
+      QImage image = panel.grab().toImage().convertToFormat(QImage::Format_RGB32);
+      const QLabel* message = panel.messageLabel();
+      QPainter(&image).fillRect(QRect(message->mapTo(&panel, QPoint(0, 0)), message->size()), Qt::magenta);
+      return image;
+    };
+    const QImage image = grab();
+    ps::gui::testing::save_for_inspection(image, QStringLiteral("reorder-baseline-actual.png"));
+    const QImage baseline = ps::gui::testing::baseline_image(image, path);
+    QVERIFY2(!baseline.isNull(), qPrintable(path));
+    const double same = differing_fraction(image, baseline, ps::gui::testing::kPixelTolerance);
+    QVERIFY2(same <= ps::gui::testing::kMaxDifferingWidgetFraction, qPrintable(QStringLiteral("%1 of the pixels differ").arg(same)));
+    panel.setMethod(ps::ReorderMethod::breadth_first);
+    QVERIFY(ready.wait(60000));
+    const double wrong = differing_fraction(grab(), baseline, ps::gui::testing::kPixelTolerance);
+    qInfo("the baseline state differs from it in %g of the pixels, bfs instead of hilbert in %g", same, wrong);
+    QVERIFY2(wrong > 2 * ps::gui::testing::kMaxDifferingWidgetFraction, qPrintable(QStringLiteral("bfs changes only %1").arg(wrong)));
   }
 
   // The layout diagram is core's LayoutRaster of the mesh as stored, pixel for pixel.

@@ -42,6 +42,8 @@ using ps::gui::Rgb;
 
 using ps::gui::testing::differing_fraction;
 using ps::gui::testing::save_for_inspection;
+using ps::gui::testing::kMaxDifferingFraction;
+using ps::gui::testing::kPixelTolerance;
 
 namespace {
 
@@ -71,10 +73,6 @@ Rgb colour_of(vtkUnsignedCharArray* colours, vtkIdType f) {
   return Rgb{colours->GetValue(3 * f), colours->GetValue(3 * f + 1), colours->GetValue(3 * f + 2)};
 }
 
-constexpr int kPixelTolerance = 24;
-// The command line's window lays its 3D view out a pixel differently from the test's; text
-// labels then land on other pixels. A face's worth of pixels is several percent.
-constexpr double kMaxDifferingFraction = 0.01;
 
 // The named state of the baseline: the polygon tower, degree coder, 9 steps applied.
 constexpr const char* kBaselineMesh = "teaching-polygons.obj";
