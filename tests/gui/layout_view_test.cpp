@@ -566,6 +566,65 @@ class LayoutViewTest : public QObject {
     QVERIFY2(wrong > 2 * kMaxDifferingFraction, qPrintable(QStringLiteral("another selection changes only %1").arg(wrong)));
   }
 
+  // --select-face F is a click on F: in process the requested pick selects F and moves the
+  // zoomed diagram to it (as a click does), the 3D view paints it white; from the command line
+  // the diagram's plot (marks, hover band) matches that window's; a face the mesh lacks is an
+  // error.
+  void commandLineSelectsAFace() {
+    constexpr std::uint64_t kFace = 33;
+    ps::gui::MainWindow window;
+    window.layout()->controller()->setRequestedRange(FaceSpan{0, 10}, std::nullopt);
+    window.layout()->controller()->setRequestedHover(FaceSpan{4, 6});
+    window.layout()->controller()->setRequestedPick(kFace);
+    window.setColouring(ps::gui::FaceColouring::order);
+    QVERIFY(open_layout(window, teaching(kBaselineMesh), kBaselineWindow));
+    ps::gui::LayoutController* controller = window.layout()->controller();
+    QCOMPARE(controller->selected(), (FaceSpan{kFace, kFace + 1}));
+    QCOMPARE(controller->hovered(), (FaceSpan{4, 6}));
+    QVERIFY(controller->range().face_begin <= kFace && kFace < controller->range().face_end);  // revealed
+    QCOMPARE(controller->range().faces(), std::uint64_t(10));
+    // The 3D view shows the pick white.
+    vtkUnsignedCharArray* colours = ps::gui::face_colours(window.view()->polyData());
+    for (int k = 0; k < 3; ++k) QCOMPARE(int(colours->GetValue(vtkIdType(3 * kFace + k))), int(ps::gui::kSelectedFaceColour[k]));
+    ps::gui::LayoutDiagram* diagram = window.layout()->panel()->diagram();
+    const QRect plot(diagram->mapTo(&window, diagram->plotRect().topLeft()), diagram->plotRect().size());
+    const QImage expected = window.screenshot().copy(plot).convertToFormat(QImage::Format_RGB32);
+
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("picked.png"));
+    QProcess gui;
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY),
+              {teaching(kBaselineMesh), QStringLiteral("--view"), QStringLiteral("layout"), QStringLiteral("--faces"),
+               QStringLiteral("0:10"), QStringLiteral("--hover-faces"), QStringLiteral("4:6"), QStringLiteral("--select-face"),
+               QString::number(kFace), QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
+               QStringLiteral("%1x%2").arg(kBaselineWindow.width()).arg(kBaselineWindow.height())});
+    QVERIFY(gui.waitForFinished(60000));
+    QVERIFY2(gui.exitStatus() == QProcess::NormalExit && gui.exitCode() == 0, gui.readAllStandardError().constData());
+    const QImage image(out);
+    QCOMPARE(image.size(), kBaselineWindow);
+    const double same = differing_fraction(image.copy(plot).convertToFormat(QImage::Format_RGB32), expected, kPixelTolerance);
+    QVERIFY2(same <= kMaxDifferingFraction, qPrintable(QStringLiteral("%1 of the pixels differ").arg(same)));
+    // Without the pick the plot differs (the test can fail).
+    controller->setSelected({0, 0});
+    QCoreApplication::processEvents();
+    const double unpicked =
+        differing_fraction(window.screenshot().copy(plot).convertToFormat(QImage::Format_RGB32), expected, kPixelTolerance);
+    QVERIFY2(unpicked > 2 * kMaxDifferingFraction, qPrintable(QStringLiteral("unpicked differs in %1 only").arg(unpicked)));
+
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY), {teaching(kBaselineMesh), QStringLiteral("--view"), QStringLiteral("layout"),
+                                                       QStringLiteral("--select-face"), QStringLiteral("40"), QStringLiteral("--screenshot"), out});
+    QVERIFY(gui.waitForFinished(60000));
+    QCOMPARE(gui.exitCode(), 1);
+    QString error = QString::fromUtf8(gui.readAllStandardError());
+    QVERIFY2(error.contains(QStringLiteral("polystream-gui: --select-face 40: the mesh has 40 faces")), qPrintable(error));
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY), {teaching(kBaselineMesh), QStringLiteral("--select-face"), QStringLiteral("x"),
+                                                       QStringLiteral("--screenshot"), out});
+    QVERIFY(gui.waitForFinished(60000));
+    QCOMPARE(gui.exitCode(), 1);
+    error = QString::fromUtf8(gui.readAllStandardError());
+    QVERIFY2(error.contains(QStringLiteral("--select-face: expected a face number, got \"x\"")), qPrintable(error));
+  }
+
   // The same range from the command line: its window's diagram as the same window shows it in
   // process; bad ranges are refused with a message.
   void commandLineOpensZoomed() {
