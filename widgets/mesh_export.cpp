@@ -7,22 +7,6 @@
 #include "core/stream/stream.h"
 
 namespace ps::gui {
-namespace {
-
-// What a streaming mesh (positions and faces only) leaves behind.
-std::vector<std::string> stream_losses(const IndexedMesh& mesh, const char* name) {
-  std::vector<std::string> lost;
-  const std::string format(name);
-  if (!mesh.vertex_properties.empty()) lost.push_back(format + " cannot store vertex properties: dropped");
-  if (!mesh.face_properties.empty()) lost.push_back(format + " cannot store face properties: dropped");
-  if (!mesh.texcoords.empty()) lost.push_back(format + " cannot store per-corner texture coordinates: dropped");
-  if (!mesh.corner_normals.empty()) lost.push_back(format + " cannot store per-corner normals: dropped");
-  if (!mesh.face_group.empty()) lost.push_back(format + " cannot store face groups: dropped");
-  if (!mesh.extra_elements.empty()) lost.push_back(format + " cannot store extra elements: dropped");
-  return lost;
-}
-
-}  // namespace
 
 std::vector<ExportFormat> export_formats() {
   return {ExportFormat::obj, ExportFormat::ply_binary, ExportFormat::ply_ascii, ExportFormat::off,
@@ -75,7 +59,7 @@ std::vector<std::string> export_mesh(const IndexedMesh& mesh, const std::string&
     case ExportFormat::sma:
     case ExportFormat::smb: {
       const StreamFormat stream = format == ExportFormat::sma ? StreamFormat::sma : StreamFormat::smb;
-      std::vector<std::string> lost = stream_losses(mesh, format == ExportFormat::sma ? "SMA" : "SMB");
+      std::vector<std::string> lost = stream_unstorable(mesh, format == ExportFormat::sma ? StreamFormat::sma : StreamFormat::smb);
       const std::unique_ptr<StreamWriter> writer = open_stream_writer(path, stream);
       stream_indexed_mesh(mesh, *writer);
       for (const std::string& warning : writer->warnings()) lost.push_back(warning);

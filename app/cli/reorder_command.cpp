@@ -141,25 +141,6 @@ std::string quality_text(const std::optional<LayoutQuality>& before, const Layou
   return text;
 }
 
-// What a streaming mesh (positions and connectivity only) cannot hold.
-std::vector<std::string> stream_unstorable(IndexedMesh& mesh, StreamFormat format) {
-  std::vector<std::string> dropped;
-  const std::string name = format == StreamFormat::smb ? "SMB" : "SMA";
-  for (const PropertyColumn& column : mesh.vertex_properties)
-    dropped.push_back(name + " cannot store vertex property '" + column.spec.name + "': dropped");
-  for (const PropertyColumn& column : mesh.face_properties)
-    dropped.push_back(name + " cannot store face property '" + column.spec.name + "': dropped");
-  if (!mesh.texcoords.empty())
-    dropped.push_back(name + " cannot store per-corner texture coordinates: dropped " +
-                      std::to_string(mesh.texcoords.values.size()) + " values");
-  if (!mesh.corner_normals.empty())
-    dropped.push_back(name + " cannot store per-corner normals: dropped " +
-                      std::to_string(mesh.corner_normals.values.size()) + " values");
-  if (!mesh.face_group.empty()) dropped.push_back(name + " cannot store face groups: dropped");
-  if (!mesh.extra_elements.empty()) dropped.push_back(name + " cannot store extra elements: dropped");
-  return dropped;
-}
-
 void write_result(IndexedMesh& mesh, const ReorderCommandOptions& o) {
   if (const auto stream_format = stream_format_from_extension(o.output)) {
     const std::vector<std::string> dropped = stream_unstorable(mesh, *stream_format);

@@ -49,6 +49,24 @@ std::unique_ptr<ByteOutput> string_output(std::string& buffer) { return std::mak
 
 }  // namespace stream_detail
 
+std::vector<std::string> stream_unstorable(const IndexedMesh& mesh, StreamFormat format) {
+  std::vector<std::string> dropped;
+  const std::string name = format == StreamFormat::smb ? "SMB" : "SMA";
+  for (const PropertyColumn& column : mesh.vertex_properties)
+    dropped.push_back(name + " cannot store vertex property '" + column.spec.name + "': dropped");
+  for (const PropertyColumn& column : mesh.face_properties)
+    dropped.push_back(name + " cannot store face property '" + column.spec.name + "': dropped");
+  if (!mesh.texcoords.empty())
+    dropped.push_back(name + " cannot store per-corner texture coordinates: dropped " +
+                      std::to_string(mesh.texcoords.values.size()) + " values");
+  if (!mesh.corner_normals.empty())
+    dropped.push_back(name + " cannot store per-corner normals: dropped " +
+                      std::to_string(mesh.corner_normals.values.size()) + " values");
+  if (!mesh.face_group.empty()) dropped.push_back(name + " cannot store face groups: dropped");
+  if (!mesh.extra_elements.empty()) dropped.push_back(name + " cannot store extra elements: dropped");
+  return dropped;
+}
+
 std::string_view stream_format_name(StreamFormat format) {
   switch (format) {
     case StreamFormat::sma: return "sma";

@@ -205,6 +205,10 @@ enum class StreamFormat : std::uint8_t { sma, smb };
 std::string_view stream_format_name(StreamFormat format);  // "sma", "smb"
 // ".sma" / ".smb" (any case); nullopt otherwise.
 std::optional<StreamFormat> stream_format_from_extension(std::string_view path);
+// What a streaming mesh (positions and faces only) cannot hold of `mesh`, one warning each
+// ("SMB cannot store vertex property 'confidence': dropped"): the CLI prints them (or refuses
+// with --strict), the GUI's Export lists them.
+std::vector<std::string> stream_unstorable(const IndexedMesh& mesh, StreamFormat format);
 
 struct StreamReadResult {
   StreamFormat format = StreamFormat::sma;
