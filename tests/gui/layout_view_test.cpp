@@ -45,6 +45,8 @@ using ps::gui::Rgb;
 
 using ps::gui::testing::differing_fraction;
 using ps::gui::testing::save_for_inspection;
+using ps::gui::testing::kMaxDifferingFraction;
+using ps::gui::testing::kPixelTolerance;
 
 namespace {
 
@@ -96,8 +98,6 @@ bool wait_current(ps::gui::LayoutController& controller) {
   return controller.isCurrent();
 }
 
-constexpr int kPixelTolerance = 24;
-constexpr double kMaxDifferingFraction = 0.01;
 
 // The named state of the baseline: the torus, faces 10:30, vertices 5:35, face 20 selected,
 // the diagram's plot (the raster and the marks: no text, so no fonts) at a fixed size.
@@ -172,9 +172,17 @@ class LayoutViewTest : public QObject {
     ps::gui::MainWindow window;
     QVERIFY(open_layout(window, path));
     QTableWidget* table = window.layout()->panel()->metrics()->table();
+    // Per key: the text shown and the exact value behind it.
     QHash<QString, QString> shown;
-    for (int row = 0; row < table->rowCount(); ++row)
-      shown.insert(table->item(row, 0)->data(Qt::UserRole).toString(), table->item(row, 1)->text());
+    QHash<QString, QVariant> exact;
+    QHash<QString, QString> tooltip;
+    for (int row = 0; row < table->rowCount(); ++row) {
+      const QString key = table->item(row, 0)->data(Qt::UserRole).toString();
+      shown.insert(key, table->item(row, 1)->text());
+      exact.insert(key, table->item(row, 1)->data(ps::gui::kExactValueRole));
+      tooltip.insert(key, table->item(row, 1)->toolTip());
+    }
+    const QLocale english(QLocale::English);
     int compared = 0;
     for (auto it = json.begin(); it != json.end(); ++it) {
       const QString key = it.key();
@@ -184,7 +192,8 @@ class LayoutViewTest : public QObject {
         for (int k = 0; k < buckets.size(); ++k) {
           const QString bucket = QStringLiteral("lifetime_histogram[%1]").arg(k);
           QVERIFY2(shown.contains(bucket), qPrintable(bucket));
-          QCOMPARE(shown[bucket].toLongLong(), qint64(buckets[k].toDouble()));
+          QCOMPARE(exact[bucket].toULongLong(), qulonglong(buckets[k].toDouble()));
+          QCOMPARE(shown[bucket], english.toString(qulonglong(buckets[k].toDouble())));
           ++compared;
         }
         QVERIFY(!shown.contains(QStringLiteral("lifetime_histogram[%1]").arg(buckets.size())));
@@ -194,12 +203,19 @@ class LayoutViewTest : public QObject {
       const QString text = shown[key];
       if (it.value().isBool()) {
         QCOMPARE(text, it.value().toBool() ? QStringLiteral("true") : QStringLiteral("false"));
+        QCOMPARE(exact[key].toBool(), it.value().toBool());
       } else if (it.value().isString()) {
         QCOMPARE(text, it.value().toString());
       } else {
-        bool ok = false;
-        QCOMPARE(text.toDouble(&ok), it.value().toDouble());  // exact: shortest round-trip text
-        QVERIFY(ok);
+        const double value = it.value().toDouble();
+        QCOMPARE(exact[key].toDouble(), value);  // exact, whatever the text rounds to
+        if (key.endsWith(QLatin1String("_avg"))) {
+          QCOMPARE(text, english.toString(value, 'f', 1));  // averages: one decimal
+          QCOMPARE(tooltip[key].toDouble(), value);  // and the exact value in the tooltip
+        } else {
+          QCOMPARE(exact[key].userType(), int(QMetaType::ULongLong));  // counts stay integers
+          QCOMPARE(text, english.toString(qulonglong(value)));
+        }
       }
       ++compared;
     }
@@ -548,6 +564,65 @@ class LayoutViewTest : public QObject {
     const double wrong = differing_fraction(plot_of(&diagram), baseline, kPixelTolerance);
     qInfo("the baseline state differs from it in %g of the pixels, with another face selected in %g", same, wrong);
     QVERIFY2(wrong > 2 * kMaxDifferingFraction, qPrintable(QStringLiteral("another selection changes only %1").arg(wrong)));
+  }
+
+  // --select-face F is a click on F: in process the requested pick selects F and moves the
+  // zoomed diagram to it (as a click does), the 3D view paints it white; from the command line
+  // the diagram's plot (marks, hover band) matches that window's; a face the mesh lacks is an
+  // error.
+  void commandLineSelectsAFace() {
+    constexpr std::uint64_t kFace = 33;
+    ps::gui::MainWindow window;
+    window.layout()->controller()->setRequestedRange(FaceSpan{0, 10}, std::nullopt);
+    window.layout()->controller()->setRequestedHover(FaceSpan{4, 6});
+    window.layout()->controller()->setRequestedPick(kFace);
+    window.setColouring(ps::gui::FaceColouring::order);
+    QVERIFY(open_layout(window, teaching(kBaselineMesh), kBaselineWindow));
+    ps::gui::LayoutController* controller = window.layout()->controller();
+    QCOMPARE(controller->selected(), (FaceSpan{kFace, kFace + 1}));
+    QCOMPARE(controller->hovered(), (FaceSpan{4, 6}));
+    QVERIFY(controller->range().face_begin <= kFace && kFace < controller->range().face_end);  // revealed
+    QCOMPARE(controller->range().faces(), std::uint64_t(10));
+    // The 3D view shows the pick white.
+    vtkUnsignedCharArray* colours = ps::gui::face_colours(window.view()->polyData());
+    for (int k = 0; k < 3; ++k) QCOMPARE(int(colours->GetValue(vtkIdType(3 * kFace + k))), int(ps::gui::kSelectedFaceColour[k]));
+    ps::gui::LayoutDiagram* diagram = window.layout()->panel()->diagram();
+    const QRect plot(diagram->mapTo(&window, diagram->plotRect().topLeft()), diagram->plotRect().size());
+    const QImage expected = window.screenshot().copy(plot).convertToFormat(QImage::Format_RGB32);
+
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("picked.png"));
+    QProcess gui;
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY),
+              {teaching(kBaselineMesh), QStringLiteral("--view"), QStringLiteral("layout"), QStringLiteral("--faces"),
+               QStringLiteral("0:10"), QStringLiteral("--hover-faces"), QStringLiteral("4:6"), QStringLiteral("--select-face"),
+               QString::number(kFace), QStringLiteral("--screenshot"), out, QStringLiteral("--size"),
+               QStringLiteral("%1x%2").arg(kBaselineWindow.width()).arg(kBaselineWindow.height())});
+    QVERIFY(gui.waitForFinished(60000));
+    QVERIFY2(gui.exitStatus() == QProcess::NormalExit && gui.exitCode() == 0, gui.readAllStandardError().constData());
+    const QImage image(out);
+    QCOMPARE(image.size(), kBaselineWindow);
+    const double same = differing_fraction(image.copy(plot).convertToFormat(QImage::Format_RGB32), expected, kPixelTolerance);
+    QVERIFY2(same <= kMaxDifferingFraction, qPrintable(QStringLiteral("%1 of the pixels differ").arg(same)));
+    // Without the pick the plot differs (the test can fail).
+    controller->setSelected({0, 0});
+    QCoreApplication::processEvents();
+    const double unpicked =
+        differing_fraction(window.screenshot().copy(plot).convertToFormat(QImage::Format_RGB32), expected, kPixelTolerance);
+    QVERIFY2(unpicked > 2 * kMaxDifferingFraction, qPrintable(QStringLiteral("unpicked differs in %1 only").arg(unpicked)));
+
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY), {teaching(kBaselineMesh), QStringLiteral("--view"), QStringLiteral("layout"),
+                                                       QStringLiteral("--select-face"), QStringLiteral("40"), QStringLiteral("--screenshot"), out});
+    QVERIFY(gui.waitForFinished(60000));
+    QCOMPARE(gui.exitCode(), 1);
+    QString error = QString::fromUtf8(gui.readAllStandardError());
+    QVERIFY2(error.contains(QStringLiteral("polystream-gui: --select-face 40: the mesh has 40 faces")), qPrintable(error));
+    gui.start(QStringLiteral(POLYSTREAM_GUI_BINARY), {teaching(kBaselineMesh), QStringLiteral("--select-face"), QStringLiteral("x"),
+                                                       QStringLiteral("--screenshot"), out});
+    QVERIFY(gui.waitForFinished(60000));
+    QCOMPARE(gui.exitCode(), 1);
+    error = QString::fromUtf8(gui.readAllStandardError());
+    QVERIFY2(error.contains(QStringLiteral("--select-face: expected a face number, got \"x\"")), qPrintable(error));
   }
 
   // The same range from the command line: its window's diagram as the same window shows it in
