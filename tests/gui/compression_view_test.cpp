@@ -14,7 +14,6 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <memory>
 
@@ -23,6 +22,7 @@
 #include "widgets/compression_panel.h"
 #include "widgets/compression_run.h"
 #include "widgets/main_window.h"
+#include "tests/gui/gui_test_case.h"
 #include "tests/gui/render_compare.h"
 
 namespace {
@@ -52,18 +52,12 @@ qint64 integer(const QJsonObject& object, const char* key) { return object.value
 
 }  // namespace
 
-class CompressionViewTest : public QObject {
+class CompressionViewTest : public ps::gui::testing::GuiTestCase {
   Q_OBJECT
- public:
-  static void initMain() { QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); }
 
  private slots:
   void initTestCase() {
-    QVERIFY(settings_dir_.isValid());
-    QCoreApplication::setOrganizationName(QStringLiteral("PolystreamTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("compression_view_test"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
+    QVERIFY(useThrowawaySettings("compression_view_test"));
     QVERIFY(temp_.isValid());
   }
 
@@ -320,7 +314,6 @@ class CompressionViewTest : public QObject {
   }
 
  private:
-  QTemporaryDir settings_dir_;
   QTemporaryDir temp_;
 };
 

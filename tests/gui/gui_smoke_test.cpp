@@ -11,7 +11,6 @@
 #include <QToolBar>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkPolyData.h>
@@ -36,6 +35,7 @@
 #include "widgets/mesh_polydata.h"
 #include "widgets/mesh_view.h"
 #include "widgets/stats_panel.h"
+#include "tests/gui/gui_test_case.h"
 
 using ps::gui::FaceColouring;
 
@@ -119,19 +119,12 @@ QString sample_mesh() { return QStringLiteral(POLYSTREAM_RESOURCES "/meshes/samp
 
 }  // namespace
 
-class GuiSmokeTest : public QObject {
+class GuiSmokeTest : public ps::gui::testing::GuiTestCase {
   Q_OBJECT
- public:
-  static void initMain() { QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); }
 
  private slots:
   void initTestCase() {
-    QVERIFY(settings_dir_.isValid());
-    // Recent files go to a throwaway settings file, never the user's.
-    QCoreApplication::setOrganizationName(QStringLiteral("PolystreamTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("gui_smoke_test"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
+    QVERIFY(useThrowawaySettings("gui_smoke_test"));
   }
 
   void polyDataKeepsPolygons() {
@@ -587,7 +580,6 @@ class GuiSmokeTest : public QObject {
   }
 
  private:
-  QTemporaryDir settings_dir_;
 };
 
 QTEST_MAIN(GuiSmokeTest)

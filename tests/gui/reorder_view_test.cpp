@@ -18,7 +18,6 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
-#include <QVTKOpenGLNativeWidget.h>
 
 #include <cfloat>
 #include <cmath>
@@ -37,6 +36,7 @@
 #include "widgets/mesh_history.h"
 #include "widgets/mesh_view.h"
 #include "widgets/reorder_panel.h"
+#include "tests/gui/gui_test_case.h"
 #include "tests/gui/render_compare.h"
 
 namespace {
@@ -95,18 +95,12 @@ std::shared_ptr<ps::IndexedMesh> grid(int n) {
 
 }  // namespace
 
-class ReorderViewTest : public QObject {
+class ReorderViewTest : public ps::gui::testing::GuiTestCase {
   Q_OBJECT
- public:
-  static void initMain() { QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); }
 
  private slots:
   void initTestCase() {
-    QVERIFY(settings_dir_.isValid());
-    QCoreApplication::setOrganizationName(QStringLiteral("PolystreamTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("reorder_view_test"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
+    QVERIFY(useThrowawaySettings("reorder_view_test"));
     QVERIFY(temp_.isValid());
   }
 
@@ -493,7 +487,6 @@ class ReorderViewTest : public QObject {
   }
 
  private:
-  QTemporaryDir settings_dir_;
   QTemporaryDir temp_;
 };
 

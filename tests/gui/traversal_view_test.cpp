@@ -17,7 +17,6 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QTemporaryDir>
-#include <QVTKOpenGLNativeWidget.h>
 #include <vtkCellArray.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
@@ -36,6 +35,7 @@
 #include "widgets/traversal_controller.h"
 #include "widgets/traversal_panel.h"
 #include "widgets/traversal_scene.h"
+#include "tests/gui/gui_test_case.h"
 #include "tests/gui/render_compare.h"
 
 using ps::gui::Rgb;
@@ -99,18 +99,12 @@ QRect open_named_state(ps::gui::MainWindow& window) {
 
 }  // namespace
 
-class TraversalViewTest : public QObject {
+class TraversalViewTest : public ps::gui::testing::GuiTestCase {
   Q_OBJECT
- public:
-  static void initMain() { QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); }
 
  private slots:
   void initTestCase() {
-    QVERIFY(settings_dir_.isValid());
-    QCoreApplication::setOrganizationName(QStringLiteral("PolystreamTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("traversal_view_test"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
+    QVERIFY(useThrowawaySettings("traversal_view_test"));
   }
 
   void labelKinds() {
@@ -610,7 +604,6 @@ class TraversalViewTest : public QObject {
   }
 
  private:
-  QTemporaryDir settings_dir_;
 };
 
 QTEST_MAIN(TraversalViewTest)
