@@ -15,6 +15,11 @@ void TaskControl::report(double fraction, const QString& text) {
   text_ = text;
 }
 
+double TaskControl::fraction() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return fraction_;
+}
+
 BackgroundTask::BackgroundTask(QObject* parent) : QObject(parent) {
   connect(&watcher_, &QFutureWatcherBase::finished, this, &BackgroundTask::finish);
   poll_.setInterval(100);
@@ -23,7 +28,7 @@ BackgroundTask::BackgroundTask(QObject* parent) : QObject(parent) {
 
 BackgroundTask::~BackgroundTask() {
   pending_.reset();
-  if (control_) control_->cancel_ = true;
+  if (control_) control_->requestCancel();
   watcher_.waitForFinished();
 }
 
@@ -31,7 +36,7 @@ void BackgroundTask::start(Work work, Done done) {
   Request request{std::move(work), std::move(done)};
   if (busy_) {  // the running work unwinds first; finish() starts this one
     pending_ = std::move(request);
-    control_->cancel_ = true;
+    control_->requestCancel();
     return;
   }
   launch(std::move(request));
@@ -39,7 +44,7 @@ void BackgroundTask::start(Work work, Done done) {
 
 void BackgroundTask::cancel() {
   pending_.reset();
-  if (control_) control_->cancel_ = true;
+  if (control_) control_->requestCancel();
 }
 
 void BackgroundTask::launch(Request request) {
@@ -68,7 +73,7 @@ void BackgroundTask::finish() {
   poll_.stop();
   Outcome outcome = watcher_.result();
   // Cancel wins even when the work finished before it could notice.
-  if (control_->cancel_) outcome.status = Outcome::Status::cancelled;
+  if (control_->cancelRequested()) outcome.status = Outcome::Status::cancelled;
   busy_ = false;
   control_.reset();
   Done done = std::move(done_);

@@ -35,6 +35,10 @@ class TaskControl {
   // fraction in [0, 1], or negative for "unknown".
   void report(double fraction, const QString& text);
   bool cancelRequested() const { return cancel_.load(); }
+  // What BackgroundTask::cancel does; for work run without a BackgroundTask (tests).
+  void requestCancel() { cancel_.store(true); }
+  // The last reported fraction (negative: none yet).
+  double fraction() const;
 
  private:
   friend class BackgroundTask;

@@ -1,46 +1,43 @@
 #pragma once
-// A stream filter for the layout view's workers: counts the faces that went through (for a
-// progress bar, read from the UI thread) and, every few thousand faces, checks a cancel flag
-// and throws StreamCancelled when it is set, so a stale render or an unwanted metrics pass
-// stops within milliseconds instead of running to the end of a large mesh.
+// A stream filter for workers that stream a whole mesh in one pass (the layout diagram, the
+// stream metrics): every few thousand faces it reports the share of faces streamed to its
+// TaskControl and checks for a cancel request (TaskCancelled), so a stale render or an
+// unwanted metrics pass stops within milliseconds instead of running to the end of a large
+// mesh. BackgroundTask only checks between passes; this is the check inside one.
 
-#include <atomic>
+#include <QString>
+
 #include <cstdint>
-#include <exception>
 
 #include "core/stream/stream.h"
+#include "widgets/background_task.h"
 
 namespace ps::gui {
 
-class StreamCancelled : public std::exception {
- public:
-  const char* what() const noexcept override { return "cancelled"; }
-};
-
-// What a worker and the UI thread share.
-struct StreamProgress {
-  std::atomic<bool> cancel{false};
-  std::atomic<std::uint64_t> faces{0};
-};
-
 class CancellableStream final : public StreamFilter {
  public:
-  CancellableStream(StreamSink& next, StreamProgress& progress) : StreamFilter(next), progress_(&progress) {}
+  // `faces`: how many the pass will stream (for the fraction); `text`: the progress line.
+  CancellableStream(StreamSink& next, TaskControl& control, std::uint64_t faces, QString text)
+      : StreamFilter(next), control_(&control), total_(faces), text_(std::move(text)) {}
   void face(std::span<const StreamIndex> vertices) override {
-    if ((++faces_ & 4095u) == 0) {
-      progress_->faces.store(faces_, std::memory_order_relaxed);
-      if (progress_->cancel.load(std::memory_order_relaxed)) throw StreamCancelled();
-    }
+    if ((++faces_ & 4095u) == 0) checkpoint();
     next().face(vertices);
   }
   void end() override {
-    if (progress_->cancel.load(std::memory_order_relaxed)) throw StreamCancelled();
-    progress_->faces.store(faces_, std::memory_order_relaxed);
+    checkpoint();
     next().end();
   }
+  std::uint64_t faces() const { return faces_; }
 
  private:
-  StreamProgress* progress_;
+  void checkpoint() {
+    control_->report(total_ == 0 ? -1.0 : double(faces_) / double(total_), text_);
+    control_->check();
+  }
+
+  TaskControl* control_;
+  std::uint64_t total_;
+  QString text_;
   std::uint64_t faces_ = 0;
 };
 

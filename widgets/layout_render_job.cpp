@@ -1,15 +1,11 @@
 #include "widgets/layout_render_job.h"
 
-#include <QtConcurrent>
-
+#include "widgets/cancellable_stream.h"
 #include "widgets/layout_measure.h"
-
-#include <exception>
-#include <new>
 
 namespace ps::gui {
 
-QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, StreamProgress* progress,
+QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, TaskControl* control,
                      LayoutOrder order) {
   LayoutOptions options;
   options.width = std::uint32_t(std::max(size.width(), 1));
@@ -25,8 +21,8 @@ QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize si
     else
       stream_indexed_mesh_as_stored(mesh, sink);
   };
-  if (progress != nullptr) {
-    CancellableStream cancellable(raster, *progress);
+  if (control != nullptr) {
+    CancellableStream cancellable(raster, *control, mesh.face_count(), QStringLiteral("rendering the layout diagram"));
     stream(cancellable);
   } else {
     stream(raster);
@@ -34,51 +30,18 @@ QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize si
   return to_qimage(raster.image());
 }
 
-LayoutRenderJob::LayoutRenderJob(QObject* parent) : QObject(parent) {
+LayoutRenderJob::LayoutRenderJob(QObject* parent) : QObject(parent), task_(new BackgroundTask(this)) {
   qRegisterMetaType<ps::gui::LayoutRange>();
-  connect(&watcher_, &QFutureWatcherBase::finished, this, &LayoutRenderJob::deliver);
-}
-
-LayoutRenderJob::~LayoutRenderJob() {
-  cancel();
-  watcher_.waitForFinished();
-}
-
-void LayoutRenderJob::cancel() {
-  ++generation_;
-  if (progress_ != nullptr) progress_->cancel = true;
-  progress_.reset();
+  connect(task_, &BackgroundTask::failed, this, &LayoutRenderJob::failed);
 }
 
 void LayoutRenderJob::start(std::shared_ptr<const IndexedMesh> mesh, const LayoutRange& range, QSize size, LayoutOrder order) {
-  cancel();
-  progress_ = std::make_shared<StreamProgress>();
-  const unsigned generation = generation_;
-  // The stale render, if any, keeps its own progress (now cancelled) and mesh until it stops.
-  watcher_.setFuture(QtConcurrent::run([mesh = std::move(mesh), range, size, progress = progress_, generation, order] {
-    Outcome outcome;
-    outcome.range = range;
-    outcome.generation = generation;
-    try {
-      outcome.image = render_layout(*mesh, range, size, progress.get(), order);
-    } catch (const StreamCancelled&) {
-      outcome.cancelled = true;
-    } catch (const std::bad_alloc&) {
-      outcome.error = QStringLiteral("not enough memory for the layout diagram");
-    } catch (const std::exception& error) {
-      outcome.error = QString::fromStdString(error.what());
-    }
-    return outcome;
-  }));
-}
-
-void LayoutRenderJob::deliver() {
-  const Outcome outcome = watcher_.result();
-  if (outcome.generation != generation_ || outcome.cancelled) return;
-  if (outcome.error.isEmpty())
-    emit rendered(outcome.image, outcome.range);
-  else
-    emit failed(outcome.error);
+  // A running render is cancelled and its result dropped; this one starts when it has stopped.
+  auto image = std::make_shared<QImage>();
+  task_->start([mesh = std::move(mesh), range, size, order, image](TaskControl& control) {
+                *image = render_layout(*mesh, range, size, &control, order);
+              },
+              [this, image, range] { emit rendered(*image, range); });
 }
 
 }  // namespace ps::gui

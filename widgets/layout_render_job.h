@@ -1,11 +1,10 @@
 #pragma once
 // Renders a mesh's layout diagram (core/stream's LayoutRaster over the mesh as stored: column
 // f is face f, row v is vertex v, the numbering of the 3D view) for one range at one size on a
-// QtConcurrent worker. Starting a new render cancels the running one (its pass stops within a
-// few thousand faces, its result is dropped), so zooming and panning never wait for a stale
-// image and the UI thread never waits at all.
+// BackgroundTask. Starting a new render cancels the running one (its pass stops within a few
+// thousand faces, its result is dropped), so zooming and panning never wait for a stale image
+// and the UI thread never waits at all.
 
-#include <QFutureWatcher>
 #include <QImage>
 #include <QObject>
 #include <QSize>
@@ -14,44 +13,33 @@
 #include <memory>
 
 #include "core/mesh/mesh.h"
-#include "widgets/cancellable_stream.h"
+#include "widgets/background_task.h"
 #include "widgets/layout_range.h"
 
 namespace ps::gui {
 
-// The diagram of `range` at `size` (blocking; what the job runs). Throws StreamCancelled when
-// progress->cancel is set, ps::Error as LayoutRaster does.
-QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, StreamProgress* progress = nullptr,
+// The diagram of `range` at `size` (blocking; what the job runs). With a control, reports the
+// faces streamed and throws TaskCancelled once a cancel was requested; ps::Error as
+// LayoutRaster does.
+QImage render_layout(const IndexedMesh& mesh, const LayoutRange& range, QSize size, TaskControl* control = nullptr,
                      LayoutOrder order = LayoutOrder::stored);
 
 class LayoutRenderJob : public QObject {
   Q_OBJECT
  public:
   explicit LayoutRenderJob(QObject* parent = nullptr);
-  ~LayoutRenderJob() override;  // cancels and waits for the running render
 
   void start(std::shared_ptr<const IndexedMesh> mesh, const LayoutRange& range, QSize size,
              LayoutOrder order = LayoutOrder::stored);
-  void cancel();
-  bool isRunning() const { return watcher_.isRunning(); }
+  void cancel() { task_->cancel(); }
+  bool isRunning() const { return task_->isBusy(); }
 
  signals:
   void rendered(const QImage& image, const ps::gui::LayoutRange& range);
   void failed(const QString& message);
 
  private:
-  struct Outcome {
-    QImage image;
-    LayoutRange range;
-    QString error;
-    bool cancelled = false;
-    unsigned generation = 0;
-  };
-  void deliver();
-
-  QFutureWatcher<Outcome> watcher_;
-  std::shared_ptr<StreamProgress> progress_;
-  unsigned generation_ = 0;
+  BackgroundTask* task_;
 };
 
 }  // namespace ps::gui
