@@ -3,14 +3,17 @@
 // layout diagram highlighted in place in the view's face colour array (their own colours saved
 // and written back when the highlight moves, so a highlight costs the faces it covers, not the
 // mesh), and picking: a click (press and release without a drag, so the trackball still
-// rotates) on the 3D view picks the face under the cursor through a vtkCellPicker with a
-// vtkStaticCellLocator built once per mesh (on the first pick), not per click.
+// rotates) on the 3D view picks the face under the cursor: the first face the pick ray meets,
+// found by a vtkStaticCellLocator built once per mesh on a worker as soon as the view is active
+// (0.35 s on a million faces would otherwise freeze the first click), not per click. A click
+// that comes before the locator is ready is answered when it is.
 //
 // The colours change at once; the frame that shows them is scheduled: on the next event-loop
 // turn, and on large meshes (whose frame in a software renderer takes a second) only once the
 // highlight has rested for kLargeMeshFrameDelayMs, so sweeping the cursor over the diagram
 // stays fluid and the 3D view follows when it stops.
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QPoint>
 #include <QTimer>
@@ -24,7 +27,6 @@
 #include "widgets/face_colouring.h"
 #include "widgets/layout_controller.h"
 
-class vtkCellPicker;
 class vtkPolyData;
 class vtkStaticCellLocator;
 
@@ -47,8 +49,11 @@ class LayoutScene : public QObject {
   void setActive(bool active);
   bool isActive() const { return active_; }
 
-  // The face under widget point `at` of the 3D view, if any (what a click selects).
+  // The face under widget point `at` of the 3D view, if any (what a click selects). Waits for
+  // the locator when it is still being built.
   std::optional<std::uint64_t> pickAt(QPoint at);
+  // Whether the locator of the shown faces is built (picks are answered at once).
+  bool locatorReady() const { return located_ != nullptr && located_ == view_polydata(); }
   // How many times the locator was built (once per mesh), for tests.
   int locatorBuilds() const { return locator_builds_; }
 
@@ -62,6 +67,12 @@ class LayoutScene : public QObject {
   void restore();
   void highlight();
   void rehighlight();
+  vtkPolyData* view_polydata() const;
+  // Starts building the locator of the shown faces on a worker unless it exists or is underway.
+  void prepareLocator();
+  void adoptLocator();
+  void click(QPoint at);
+  std::optional<std::uint64_t> castRay(QPoint at);
 
   MeshView* view_;
   LayoutController* controller_;
@@ -71,9 +82,13 @@ class LayoutScene : public QObject {
   // The poly data `saved_` and the locator belong to, held so that a new mesh's poly data can
   // never reuse the address and inherit stale colours.
   vtkSmartPointer<vtkPolyData> saved_for_;
-  vtkSmartPointer<vtkCellPicker> picker_;
+  // The locator and the poly data it answers for; while one is built on a worker, `locating_`
+  // and the poly data it is for.
   vtkSmartPointer<vtkStaticCellLocator> locator_;
   vtkSmartPointer<vtkPolyData> located_;
+  QFutureWatcher<vtkSmartPointer<vtkStaticCellLocator>> locating_;
+  vtkSmartPointer<vtkPolyData> locating_for_;
+  std::optional<QPoint> pending_click_;
   int locator_builds_ = 0;
   QTimer frame_;
   QPoint press_;

@@ -14,7 +14,6 @@
 #include <QProgressBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
-#include <QVTKOpenGLNativeWidget.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
@@ -37,6 +36,7 @@
 #include "widgets/metrics_job.h"
 #include "widgets/metrics_panel.h"
 #include "widgets/width_plot.h"
+#include "tests/gui/gui_test_case.h"
 #include "tests/gui/render_compare.h"
 
 using ps::gui::FaceSpan;
@@ -124,18 +124,12 @@ QImage plot_of(ps::gui::LayoutDiagram* diagram) { return diagram->grab(diagram->
 
 }  // namespace
 
-class LayoutViewTest : public QObject {
+class LayoutViewTest : public ps::gui::testing::GuiTestCase {
   Q_OBJECT
- public:
-  static void initMain() { QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); }
 
  private slots:
   void initTestCase() {
-    QVERIFY(settings_dir_.isValid());
-    QCoreApplication::setOrganizationName(QStringLiteral("PolystreamTest"));
-    QCoreApplication::setApplicationName(QStringLiteral("layout_view_test"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
+    QVERIFY(useThrowawaySettings("layout_view_test"));
   }
 
   void pixelRangesAreTheRastersRule() {
@@ -243,6 +237,7 @@ class LayoutViewTest : public QObject {
     QCOMPARE(progress.first().at(1).value<std::uint64_t>(), std::uint64_t(360000));
     QVERIFY(job.isRunning());
     job.cancel();
+    QVERIFY(cancelled.wait(30000));  // once the pass has stopped
     QCOMPARE(cancelled.count(), 1);
     QVERIFY(!job.isRunning());
     QTest::qWait(1500);
@@ -259,21 +254,22 @@ class LayoutViewTest : public QObject {
     QCOMPARE(got.width_series, expected.width_series);
   }
 
-  // A render whose cancel flag is set stops with StreamCancelled (what makes a stale render
-  // stop early), and counts the faces it streamed.
+  // A render whose cancel was requested stops with TaskCancelled at its first checkpoint
+  // (what makes a stale render stop early), having reported the faces it streamed.
   void cancelledRenderStops() {
     const auto mesh = grid(300, 300);
-    ps::gui::StreamProgress progress;
-    progress.cancel = true;
-    QVERIFY_EXCEPTION_THROWN(ps::gui::render_layout(*mesh, {0, 90000, 0, 90601}, QSize(64, 64), &progress), ps::gui::StreamCancelled);
-    QCOMPARE(progress.faces.load(), std::uint64_t(4096));
-    ps::gui::StreamProgress running;
+    ps::gui::TaskControl cancelled;
+    cancelled.requestCancel();
+    QVERIFY_EXCEPTION_THROWN(ps::gui::render_layout(*mesh, {0, 90000, 0, 90601}, QSize(64, 64), &cancelled), ps::gui::TaskCancelled);
+    QCOMPARE(cancelled.fraction(), 4096.0 / 90000.0);
+    ps::gui::TaskControl running;
     QCOMPARE(ps::gui::render_layout(*mesh, {0, 90000, 0, 90601}, QSize(64, 64), &running), raster(*mesh, {0, 90000, 0, 90601}, QSize(64, 64)));
-    QCOMPARE(running.faces.load(), std::uint64_t(90000));
+    QCOMPARE(running.fraction(), 1.0);
   }
 
   // A face picked in 3D (a click on it) is selected: its column and its vertices' rows are
-  // marked in the diagram, it is white in 3D, and the locator was built once for all clicks.
+  // marked in the diagram, it is white in 3D, and the locator was built once (on a worker,
+  // before the first click) for all clicks.
   void pickingAFaceMarksItsColumn() {
     ps::gui::MainWindow window;
     QVERIFY(open_layout(window, teaching("teaching-hole.obj")));
@@ -283,6 +279,9 @@ class LayoutViewTest : public QObject {
     const ps::IndexedMesh& mesh = *view->mesh();
     vtkRenderer* renderer = view->renderer();
     view->renderImage();
+    // The locator is built on a worker once the view is active, before any click.
+    QTRY_VERIFY(scene->locatorReady());
+    QCOMPARE(scene->locatorBuilds(), 1);
     // Faces whose centre is visible: picking there finds them.
     std::vector<std::pair<std::uint64_t, QPoint>> visible;
     const double ratio = view->devicePixelRatioF();
@@ -713,7 +712,6 @@ class LayoutViewTest : public QObject {
   }
 
  private:
-  QTemporaryDir settings_dir_;
 };
 
 QTEST_MAIN(LayoutViewTest)
