@@ -94,8 +94,12 @@ CompressionPanel::CompressionPanel(QWidget* parent) : QWidget(parent), task_(new
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  // Columns as wide as their numbers; the round trip column takes what is left. A horizontal
+  // scroll bar only when the numbers do not fit (per pixel: a one-pixel overflow scrolled per
+  // column showed a scroll bar with nothing to scroll to at 1280 pixels).
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->horizontalHeader()->setSectionResizeMode(kRoundTripColumn, QHeaderView::Stretch);
+  table_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
   table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 4);
   layout->addWidget(table_, 1);
   message_ = new QLabel(this);
