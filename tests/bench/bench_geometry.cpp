@@ -24,9 +24,6 @@
 // positions are all referenced (Draco drops the others, which changes its box). Every Polystream decode is checked to be
 // within half a step (plus rounding) of the input. POLYSTREAM_BENCH_NO_TIMING=1 prints sizes only.
 
-#include <draco/compression/decode.h>
-#include <draco/compression/encode.h>
-#include <draco/mesh/triangle_soup_mesh_builder.h>
 #include <meshoptimizer.h>
 
 #include <algorithm>
@@ -41,10 +38,14 @@
 #include "core/common/error.h"
 #include "core/connectivity/connectivity.h"
 #include "core/io/io.h"
+#include "tests/bench/draco_peer.h"
 
 namespace {
 
 using namespace ps;
+using bench::draco_mesh;
+using bench::fan_triangles;
+using bench::positions_and_faces;
 
 double best_seconds(const std::function<void()>& run) {
   double best = 1e30, total = 0;
@@ -62,25 +63,6 @@ std::string stem(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   return name.substr(0, name.find_last_of('.'));
-}
-
-// Fan triangulation from each face's first corner (faces of fewer than 3 corners dropped).
-std::vector<std::uint32_t> fan_triangles(const IndexedMesh& mesh) {
-  std::vector<std::uint32_t> triangles;
-  for (std::size_t f = 0; f < mesh.face_count(); ++f) {
-    const auto face = mesh.face(f);
-    for (std::size_t i = 2; i < face.size(); ++i) triangles.insert(triangles.end(), {face[0], face[i - 1], face[i]});
-  }
-  return triangles;
-}
-
-IndexedMesh positions_and_faces(const IndexedMesh& mesh) {
-  IndexedMesh bare;
-  bare.positions = mesh.positions;
-  bare.position_type = mesh.position_type;
-  bare.face_offsets = mesh.face_offsets;
-  bare.face_vertices = mesh.face_vertices;
-  return bare;
 }
 
 ConnectivityOptions polystream_options(unsigned bits, bool lossless = false) {
@@ -123,47 +105,14 @@ Measured measure_polystream(const IndexedMesh& mesh, unsigned bits, bool timing,
   return m;
 }
 
-std::unique_ptr<draco::Mesh> draco_mesh(const IndexedMesh& mesh, const std::vector<std::uint32_t>& triangles) {
-  draco::TriangleSoupMeshBuilder builder;
-  builder.Start(static_cast<int>(triangles.size() / 3));
-  const int position = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
-  for (std::size_t t = 0; t < triangles.size() / 3; ++t) {
-    float corners[3][3];
-    for (int c = 0; c < 3; ++c)
-      for (int k = 0; k < 3; ++k) corners[c][k] = static_cast<float>(mesh.positions[triangles[3 * t + c]][k]);
-    builder.SetAttributeValuesForFace(position, draco::FaceIndex(static_cast<std::uint32_t>(t)), corners[0], corners[1],
-                                      corners[2]);
-  }
-  return builder.Finalize();
-}
-
 Measured measure_draco(const draco::Mesh& mesh, unsigned bits, int speed, bool timing) {
-  draco::Encoder encoder;
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, static_cast<int>(bits));
-  encoder.SetSpeedOptions(speed, speed);
-  draco::EncoderBuffer buffer;
-  if (!encoder.EncodeMeshToBuffer(mesh, &buffer).ok()) {
-    std::fprintf(stderr, "draco: encoding failed\n");
-    std::exit(1);
-  }
+  const draco::EncoderBuffer buffer = bench::draco_encode(mesh, bits, speed);
   Measured m;
   m.bytes = buffer.size();
-  const auto decode = [&] {
-    draco::DecoderBuffer in;
-    in.Init(buffer.data(), buffer.size());
-    draco::Decoder decoder;
-    auto result = decoder.DecodeMeshFromBuffer(&in);
-    if (!result.ok() || result.value()->num_faces() != mesh.num_faces()) {
-      std::fprintf(stderr, "draco: decoding failed\n");
-      std::exit(1);
-    }
-  };
+  const auto decode = [&] { bench::draco_decode(buffer, mesh.num_faces()); };
   decode();
   if (timing) {
-    m.encode_seconds = best_seconds([&] {
-      draco::EncoderBuffer again;
-      (void)encoder.EncodeMeshToBuffer(mesh, &again);
-    });
+    m.encode_seconds = best_seconds([&] { (void)bench::draco_encode(mesh, bits, speed); });
     m.decode_seconds = best_seconds(decode);
   }
   return m;
@@ -227,11 +176,7 @@ Triples sorted_unique(Triples points) {
 // How many of Draco's decoded positions Polystream's draco-convention decode lacks (0: the
 // same grid), and how many distinct positions Draco decoded.
 std::pair<std::size_t, std::size_t> draco_grid_mismatches(const IndexedMesh& mesh, const draco::Mesh& dmesh, unsigned bits) {
-  draco::Encoder encoder;
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, static_cast<int>(bits));
-  encoder.SetSpeedOptions(0, 0);
-  draco::EncoderBuffer buffer;
-  (void)encoder.EncodeMeshToBuffer(dmesh, &buffer);
+  const draco::EncoderBuffer buffer = bench::draco_encode(dmesh, bits, 0);
   draco::DecoderBuffer in;
   in.Init(buffer.data(), buffer.size());
   draco::Decoder decoder;
