@@ -7,6 +7,7 @@
 //                                 design), raw bits and uniform integers in [0, n]
 //   SymbolModel                   adaptive multi-symbol model with disabling
 //   BitModel                      adaptive binary model
+//   FastBitModel                  adaptive binary model learning after every bit
 //   ContextSymbolModel            order-k context modelling over SymbolModels
 //   EscapeIntegerModel            variable-size integers with escape coding
 //
@@ -29,6 +30,7 @@
 // Every model's adaptation schedule is part of the bitstream format (tests freeze golden bytes).
 
 #include "core/coding/bit_model.h"
+#include "core/coding/fast_bit_model.h"
 #include "core/coding/context_model.h"
 #include "core/coding/integer_model.h"
 #include "core/coding/range_coder.h"

@@ -71,6 +71,7 @@ class RangeEncoder {
  private:
   friend class SymbolModel;
   friend class BitModel;
+  friend class FastBitModel;
 
   // Moves to the sub-interval [base + low, base + low + new_length) and renormalises.
   void advance(std::uint32_t low, std::uint32_t new_length) {
@@ -141,6 +142,7 @@ class RangeDecoder {
  private:
   friend class SymbolModel;
   friend class BitModel;
+  friend class FastBitModel;
 
   std::uint8_t next_byte() {
     if (position_ < bytes_.size()) [[likely]]

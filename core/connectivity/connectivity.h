@@ -55,6 +55,12 @@ enum class ConnectivityCoder : std::uint8_t {
 std::string_view connectivity_coder_name(ConnectivityCoder coder);  // "facefixer", ...
 std::optional<ConnectivityCoder> connectivity_coder_from_name(std::string_view name);
 
+// The connectivity stream's revision (the high four bits of the container's coder byte; files
+// written before December 2026 have 0). Revision 1: the degree coder's and Face Fixer's binary
+// decisions learn after every bit (core/coding/fast_bit_model.h) and the degree coder's face
+// degrees are binarized like its vertex degrees; Edgebreaker's stream is the same in both.
+inline constexpr std::uint8_t kLatestConnectivityRevision = 1;
+
 struct ConnectivityOptions {
   // Lossless geometry only: float32 rounds every coordinate to a float first, float64 stores
   // doubles raw, automatic picks float32 when every coordinate is exactly a float.
@@ -72,11 +78,14 @@ struct ConnectivityOptions {
   bool keep_order = false;
   Positions positions = Positions::automatic;
   GeometryOptions geometry;  // quantized to 12 bits unless lossless
+  // Older revisions are written only to freeze their bitstreams in tests.
+  std::uint8_t revision = kLatestConnectivityRevision;
 };
 
 // The coded result: what a file stores.
 struct CodedMesh {
   ConnectivityCoder coder = ConnectivityCoder::face_fixer;
+  std::uint8_t revision = kLatestConnectivityRevision;  // of the connectivity stream
   bool keeps_order = false;
   ScalarType position_type = ScalarType::float32;  // the decoded mesh's: float32 or float64
   std::uint32_t vertex_count = 0;                  // positions
@@ -138,7 +147,7 @@ struct CompressionOrder {
 CompressionOrder compression_order(const IndexedMesh& mesh, const ConnectivityOptions& options = {});
 
 // A self-describing byte container for a CodedMesh, version 3. Little-endian:
-//   "PSCM", u16 version, u8 coder, u8 flags (1: keeps order, 2: float64 positions),
+//   "PSCM", u16 version, u8 coder (low 4 bits; high 4 bits: the connectivity revision), u8 flags (1: keeps order, 2: float64 positions),
 //   u32 vertex count, u32 face count, u64 corner count, u64 connectivity bytes, u64 geometry
 //   section bytes, u64 attribute bytes, u32 CRC-32 of the 48 bytes so far
 //   (core/common/crc32.h); then the connectivity bytes, the geometry section (core/geometry/

@@ -84,7 +84,7 @@ std::vector<std::uint8_t> write_coded_mesh(const CodedMesh& coded) {
   BlockWriter out(kHeaderSize + coded.connectivity.size() + geometry.size() + coded.attributes.size() + 3 * kCrcSize);
   out.bytes(kMagic, 4);
   out.put(kVersion);
-  out.put(static_cast<std::uint8_t>(coded.coder));
+  out.put(static_cast<std::uint8_t>(static_cast<std::uint8_t>(coded.coder) | coded.revision << 4));
   out.put(static_cast<std::uint8_t>((coded.keeps_order ? kKeepsOrder : 0) |
                                     (coded.position_type == ScalarType::float64 ? kFloat64 : 0)));
   out.put(coded.vertex_count);
@@ -121,9 +121,14 @@ CodedMesh read_coded_mesh(std::span<const std::uint8_t> bytes, const std::string
   CodedMesh coded;
   const std::uint64_t coder_at = cursor.offset();
   const auto coder = cursor.read_le<std::uint8_t>("the coder");
-  coded.coder = static_cast<ConnectivityCoder>(coder);
+  coded.coder = static_cast<ConnectivityCoder>(coder & 0x0F);
+  coded.revision = static_cast<std::uint8_t>(coder >> 4);
   if (connectivity_coder_name(coded.coder) == "unknown")
-    throw Error(source, Location::byte(coder_at), "unknown connectivity coder " + std::to_string(coder));
+    throw Error(source, Location::byte(coder_at), "unknown connectivity coder " + std::to_string(coder & 0x0F));
+  if (coded.revision > kLatestConnectivityRevision)
+    throw Error(source, Location::byte(coder_at),
+                "unknown connectivity revision " + std::to_string(coded.revision) + " (expected at most " +
+                    std::to_string(kLatestConnectivityRevision) + ")");
   const std::uint64_t flags_at = cursor.offset();
   const auto flags = cursor.read_le<std::uint8_t>("the flags");
   if (flags & ~(kKeepsOrder | kFloat64)) throw Error(source, Location::byte(flags_at), "unknown flags");

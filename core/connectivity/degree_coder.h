@@ -331,6 +331,7 @@ struct Header {
   std::uint32_t face_mask = 0;    // bits 0..2: face degrees 3, 4, 5; bit 3: 6 or more
   std::uint32_t vertex_mask = 0;  // bits 0..7: vertex degrees 2..9; bit 8: 10 or more
   std::uint32_t vertex_mode = 0;  // the most frequent of those entries
+  std::uint32_t face_mode = 0;    // the most frequent face entry (revision 1; 0 before)
   bool holes = false, splits = false, merges = false;
   Focus focus = Focus::zero_or_one;
   std::uint32_t components = 0;
@@ -342,7 +343,8 @@ class Models;  // degree_models.cpp
 class SymbolCoder {
  public:
   // corners: the mesh's corner count (the container's), which bounds every degree.
-  SymbolCoder(const Header& header, std::uint64_t corners);
+  // revision: the connectivity revision (connectivity.h), which chooses the models.
+  SymbolCoder(const Header& header, std::uint64_t corners, std::uint8_t revision);
   ~SymbolCoder();
   const Header& header() const { return header_; }
 
@@ -357,8 +359,8 @@ class SymbolCoder {
   Header header_;
   Models* models_;
 };
-void write_header(RangeEncoder& encoder, const Header& header);
-Header read_header(RangeDecoder& decoder);  // throws Inconsistent
+void write_header(RangeEncoder& encoder, const Header& header, std::uint8_t revision);
+Header read_header(RangeDecoder& decoder, std::uint8_t revision);  // throws Inconsistent
 
 // --- the two passes ------------------------------------------------------------------------
 
@@ -411,7 +413,7 @@ namespace ps::connectivity {
 // The degree coder's traversal section (degree_section.cpp), as mesh_coding.cpp dispatches it.
 // corners: the mesh's corner count, as the container records it (it bounds every degree).
 EncodedTraversal encode_degree(RangeEncoder& encoder, const SurfaceComplex& complex, degree::Focus focus,
-                               std::uint64_t corners, bool trace, TraversalNumbering numbering);
+                               std::uint64_t corners, bool trace, TraversalNumbering numbering, std::uint8_t revision);
 DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& limits, const StreamPlace& place,
-                               bool trace);
+                               bool trace, std::uint8_t revision);
 }  // namespace ps::connectivity

@@ -24,31 +24,97 @@ std::uint32_t vertex_entry(std::uint32_t degree) { return degree <= 9 ? degree -
 
 // The vertex entries the header enables, nearest to the most frequent one first (ties: the
 // smaller degree first).
-std::vector<std::uint32_t> vertex_order(const Header& header) {
+std::vector<std::uint32_t> entry_order(std::uint32_t mask, std::uint32_t mode_entry, std::uint32_t entries) {
   std::vector<std::uint32_t> order;
-  const int mode = static_cast<int>(header.vertex_mode);
-  for (int d = 0; d < int(kVertexEntries); ++d) {
+  const int mode = static_cast<int>(mode_entry);
+  for (int d = 0; d < int(entries); ++d) {
     for (const int e : {mode - d, mode + d}) {
-      if (e < 0 || e >= int(kVertexEntries) || (d == 0 && e != mode) || !(header.vertex_mask >> e & 1)) continue;
+      if (e < 0 || e >= int(entries) || (d == 0 && e != mode) || !(mask >> e & 1)) continue;
       if (d == 0 && !order.empty()) continue;
       order.push_back(static_cast<std::uint32_t>(e));
     }
   }
   return order;
 }
+std::vector<std::uint32_t> vertex_order(const Header& header) {
+  return entry_order(header.vertex_mask, header.vertex_mode, kVertexEntries);
+}
+
+// Revision 1's adaptation of the vertex-degree decisions (FastBitModel): measured on the
+// shared meshes, an increment of 4 and a limit of 256 gave the lowest rates on the
+// dissertation's polygon meshes (increments 1, 2, 4 and limits 256, 1024, 8192 tried).
+constexpr std::uint32_t kFastIncrement = 4, kFastLimit = 256;
+FastBitModel fast_bit() { return FastBitModel(kFastIncrement, kFastLimit); }
+// Face degrees, add/split/merge and the hole flag are skewed (a few percent of the other
+// side): a longer memory (limit 1024) keeps their cost down on large meshes (bun_zipper 1.131 ->
+// 1.114, lato270 0.183 -> 0.168 bpv against 256) for 0.001 to 0.02 bpv on the small ones.
+constexpr std::uint32_t kSkewedLimit = 1024;
+FastBitModel skewed_bit() { return FastBitModel(kFastIncrement, kSkewedLimit); }
 
 }  // namespace
 
 class Models {
  public:
-  Models(const Header& header, std::uint64_t corners)
+  Models(const Header& header, std::uint64_t corners, std::uint8_t revision)
       : header_(header),
+        per_bit_(revision >= 1),
         vertex_order_(vertex_order(header)),
+        face_order_(entry_order(header.face_mask, header.face_mode, kFaceEntries)),
         large_faces_(kLargeDirect, bound(corners)),
         large_vertices_(16, bound(2 * corners)) {
     for (SymbolModel& model : faces_) apply(model, header.face_mask, kFaceEntries, 0);
     if (!header.splits) op_.disable(1);
     if (!header.merges) op_.disable(2);
+    for (auto& context : fast_vertices_) context.fill(fast_bit());
+    for (auto& context : fast_faces_) context.fill(skewed_bit());
+    fast_hole_ = fast_op_[0] = fast_op_[1] = skewed_bit();
+  }
+
+  // Revision 1: a chain of decisions "is it this entry?" over the entries in `order` that are
+  // possible (mask, lowest); the last possible one is implied.
+  template <typename Bits>
+  void encode_chain(RangeEncoder& encoder, Bits& bits, const std::vector<std::uint32_t>& order, std::uint32_t lowest,
+                    std::uint32_t entry) {
+    std::size_t left = 0;
+    for (const std::uint32_t e : order) left += e >= lowest;
+    for (std::size_t i = 0; i < order.size() && left > 1; ++i) {
+      if (order[i] < lowest) continue;
+      const bool here = order[i] == entry;
+      bits[i].encode(encoder, here);
+      if (here) return;
+      --left;
+    }
+  }
+  template <typename Bits>
+  std::uint32_t decode_chain(RangeDecoder& decoder, Bits& bits, const std::vector<std::uint32_t>& order,
+                             std::uint32_t lowest) {
+    std::size_t left = 0;
+    for (const std::uint32_t e : order) left += e >= lowest;
+    if (left == 0) throw Inconsistent{"no face degree is possible at this focus"};
+    std::uint32_t last = kNoNode;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (order[i] < lowest) continue;
+      last = order[i];
+      if (left == 1) return last;
+      if (bits[i].decode(decoder)) return last;
+      --left;
+    }
+    return last;
+  }
+
+  // Revision 1's add / split / merge: "add?", then "split?" (merge possible only with a stack).
+  void encode_op(RangeEncoder& encoder, std::uint32_t stack_size, std::uint8_t op) {
+    const bool split = header_.splits, merge = header_.merges && stack_size > 0;
+    if (!split && !merge) return;
+    fast_op_[0].encode(encoder, op != 0);
+    if (op != 0 && split && merge) fast_op_[1].encode(encoder, op == 2);
+  }
+  std::uint8_t decode_op(RangeDecoder& decoder, std::uint32_t stack_size) {
+    const bool split = header_.splits, merge = header_.merges && stack_size > 0;
+    if (!split && !merge) return 0;
+    if (!fast_op_[0].decode(decoder)) return 0;
+    if (split && merge) return fast_op_[1].decode(decoder) ? 2 : 1;
+    return split ? 1 : 2;
   }
 
   // Enables exactly the entries in `mask` at or above `lowest`; false when none would be.
@@ -88,11 +154,17 @@ class Models {
   }
 
   const Header& header_;
+  bool per_bit_;  // revision 1
+  std::array<std::array<FastBitModel, kVertexEntries>, 4> fast_vertices_;
+  std::array<std::array<FastBitModel, kFaceEntries>, 4> fast_faces_;
+  FastBitModel fast_hole_;
+  std::array<FastBitModel, 2> fast_op_;
   std::array<SymbolModel, 4> faces_{SymbolModel(kFaceEntries), SymbolModel(kFaceEntries), SymbolModel(kFaceEntries),
                                     SymbolModel(kFaceEntries)};
   // Vertex entries: per context a chain of adaptive yes/no decisions "is it this entry?" in
   // vertex_order_, the last possible entry implied.
   std::vector<std::uint32_t> vertex_order_;
+  std::vector<std::uint32_t> face_order_;
   std::array<std::array<BitModel, kVertexEntries>, 4> vertices_;
   static std::uint32_t bound(std::uint64_t value) {
     return static_cast<std::uint32_t>(std::min<std::uint64_t>(value, 0xFFFFFFFFu));
@@ -110,6 +182,7 @@ Header Header::of(std::span<const Symbol> symbols, Focus focus, std::uint32_t co
   header.focus = focus;
   header.components = components;
   std::array<std::uint32_t, kVertexEntries> counts{};
+  std::array<std::uint32_t, kFaceEntries> face_counts{};
   for (const Symbol& s : symbols) {
     switch (s.kind) {
       case Symbol::Kind::vertex:
@@ -118,7 +191,10 @@ Header Header::of(std::span<const Symbol> symbols, Focus focus, std::uint32_t co
         break;
       case Symbol::Kind::face:
         if (s.hole) header.holes = true;
-        else if (!s.implicit) header.face_mask |= 1u << face_entry(s.value);
+        else if (!s.implicit) {
+          header.face_mask |= 1u << face_entry(s.value);
+          ++face_counts[face_entry(s.value)];
+        }
         break;
       case Symbol::Kind::op: break;
       case Symbol::Kind::split: header.splits = true; break;
@@ -127,15 +203,19 @@ Header Header::of(std::span<const Symbol> symbols, Focus focus, std::uint32_t co
   }
   for (std::uint32_t e = 0; e < kVertexEntries; ++e)
     if (counts[e] > counts[header.vertex_mode]) header.vertex_mode = e;
+  for (std::uint32_t e = 0; e < kFaceEntries; ++e)
+    if (face_counts[e] > face_counts[header.face_mode]) header.face_mode = e;
   return header;
 }
 
-// 4 face bits, 9 vertex bits, the most frequent vertex entry (4 bits), holes, splits, merges,
-// 2 bits of focus strategy; then the component count.
-void write_header(RangeEncoder& encoder, const Header& header) {
+// 4 face bits, 9 vertex bits, the most frequent vertex entry (4 bits), revision 1: the most
+// frequent face entry (2 bits), holes, splits, merges, 2 bits of focus strategy; then the
+// component count.
+void write_header(RangeEncoder& encoder, const Header& header, std::uint8_t revision) {
   encoder.encode_bits(header.face_mask, 4);
   encoder.encode_bits(header.vertex_mask, 9);
   encoder.encode_bits(header.vertex_mode, 4);
+  if (revision >= 1) encoder.encode_bits(header.face_mode, 2);
   encoder.encode_bits(header.holes, 1);
   encoder.encode_bits(header.splits, 1);
   encoder.encode_bits(header.merges, 1);
@@ -144,12 +224,13 @@ void write_header(RangeEncoder& encoder, const Header& header) {
   components.encode(encoder, header.components);
 }
 
-Header read_header(RangeDecoder& decoder) {
+Header read_header(RangeDecoder& decoder, std::uint8_t revision) {
   Header header;
   header.face_mask = decoder.decode_bits(4);
   header.vertex_mask = decoder.decode_bits(9);
   header.vertex_mode = decoder.decode_bits(4);
   if (header.vertex_mode >= kVertexEntries) throw Inconsistent{"most frequent vertex degree out of range"};
+  if (revision >= 1) header.face_mode = decoder.decode_bits(2);
   header.holes = decoder.decode_bits(1) != 0;
   header.splits = decoder.decode_bits(1) != 0;
   header.merges = decoder.decode_bits(1) != 0;
@@ -160,8 +241,8 @@ Header read_header(RangeDecoder& decoder) {
   return header;
 }
 
-SymbolCoder::SymbolCoder(const Header& header, std::uint64_t corners)
-    : header_(header), models_(new Models(header_, corners)) {}
+SymbolCoder::SymbolCoder(const Header& header, std::uint64_t corners, std::uint8_t revision)
+    : header_(header), models_(new Models(header_, corners, revision)) {}
 SymbolCoder::~SymbolCoder() { delete models_; }
 
 void SymbolCoder::encode(RangeEncoder& encoder, const Symbol& s) {
@@ -170,6 +251,11 @@ void SymbolCoder::encode(RangeEncoder& encoder, const Symbol& s) {
     case Symbol::Kind::vertex: {
       const std::uint32_t entry = vertex_entry(s.value);
       const auto& order = m.vertex_order_;
+      if (m.per_bit_) {
+        m.encode_chain(encoder, m.fast_vertices_[s.context], order, 0, entry);
+        if (entry == kVertexEntries - 1) m.large_vertices_.encode(encoder, s.value - kLargeVertex);
+        return;
+      }
       for (std::size_t i = 0; i + 1 < order.size(); ++i) {
         const bool here = order[i] == entry;
         m.vertices_[s.context][i].encode(encoder, here);
@@ -179,20 +265,31 @@ void SymbolCoder::encode(RangeEncoder& encoder, const Symbol& s) {
       return;
     }
     case Symbol::Kind::face: {
-      if (header_.holes) m.hole_.encode(encoder, s.hole);
+      if (header_.holes) {
+        if (m.per_bit_) m.fast_hole_.encode(encoder, s.hole);
+        else m.hole_.encode(encoder, s.hole);
+      }
       if (s.implicit) return;
       if (s.hole) {
         m.large_faces_.encode(encoder, s.value - std::max<std::uint32_t>(3, s.width));
         return;
       }
       const std::uint32_t entry = face_entry(s.value);
+      if (m.per_bit_) {
+        m.encode_chain(encoder, m.fast_faces_[s.context], m.face_order_, Models::lowest_entry(s.width), entry);
+        if (entry == kFaceEntries - 1) m.large_faces_.encode(encoder, s.value - std::max(kLargeFace, s.width));
+        return;
+      }
       SymbolModel& model = m.face_model(s.context, s.width);
       model.encode(encoder, entry);
       m.restore_face_model(s.context, s.width);
       if (entry == kFaceEntries - 1) m.large_faces_.encode(encoder, s.value - std::max(kLargeFace, s.width));
       return;
     }
-    case Symbol::Kind::op: m.op_model(s.stack).encode(encoder, s.op); return;
+    case Symbol::Kind::op:
+      if (m.per_bit_) m.encode_op(encoder, s.stack, s.op);
+      else m.op_model(s.stack).encode(encoder, s.op);
+      return;
     case Symbol::Kind::split: encoder.encode_uniform(s.value, s.range - 1); return;
     case Symbol::Kind::merge:
       encoder.encode_uniform(s.index, s.stack - 1);
@@ -206,18 +303,25 @@ std::uint32_t SymbolCoder::decode_vertex(RangeDecoder& decoder, int context) {
   const auto& order = m.vertex_order_;
   if (order.empty()) throw Inconsistent{"a vertex degree without any possible degree"};
   std::uint32_t entry = order.back();
-  for (std::size_t i = 0; i + 1 < order.size(); ++i)
-    if (m.vertices_[context][i].decode(decoder)) {
-      entry = order[i];
-      break;
-    }
+  if (m.per_bit_) {
+    entry = m.decode_chain(decoder, m.fast_vertices_[context], order, 0);
+  } else {
+    for (std::size_t i = 0; i + 1 < order.size(); ++i)
+      if (m.vertices_[context][i].decode(decoder)) {
+        entry = order[i];
+        break;
+      }
+  }
   if (entry < kVertexEntries - 1) return entry + 2;
   const std::uint32_t rest = m.large_vertices_.decode(decoder);
   if (rest > 0xFFFFFFFFu - kLargeVertex) throw Inconsistent{"vertex degree beyond 32 bits"};
   return rest + kLargeVertex;
 }
 
-bool SymbolCoder::decode_hole(RangeDecoder& decoder) { return header_.holes && models_->hole_.decode(decoder); }
+bool SymbolCoder::decode_hole(RangeDecoder& decoder) {
+  if (!header_.holes) return false;
+  return models_->per_bit_ ? models_->fast_hole_.decode(decoder) : models_->hole_.decode(decoder);
+}
 
 std::uint32_t SymbolCoder::decode_face(RangeDecoder& decoder, int context, std::uint32_t width, bool hole) {
   Models& m = *models_;
@@ -227,6 +331,11 @@ std::uint32_t SymbolCoder::decode_face(RangeDecoder& decoder, int context, std::
     return rest + lowest;
   };
   if (hole) return large(std::max<std::uint32_t>(3, width));
+  if (m.per_bit_) {
+    const std::uint32_t entry = m.decode_chain(decoder, m.fast_faces_[context], m.face_order_, Models::lowest_entry(width));
+    if (entry < kFaceEntries - 1) return entry + 3;
+    return large(std::max(kLargeFace, width));
+  }
   SymbolModel& model = m.face_model(context, width);
   const std::uint32_t entry = model.decode(decoder);
   m.restore_face_model(context, width);
@@ -235,6 +344,7 @@ std::uint32_t SymbolCoder::decode_face(RangeDecoder& decoder, int context, std::
 }
 
 std::uint8_t SymbolCoder::decode_op(RangeDecoder& decoder, std::uint32_t stack_size) {
+  if (models_->per_bit_) return models_->decode_op(decoder, stack_size);
   return static_cast<std::uint8_t>(models_->op_model(stack_size).decode(decoder));
 }
 

@@ -23,14 +23,14 @@ std::uint32_t rotation_of(const SurfaceComplex& complex, std::uint32_t cell, std
 }  // namespace
 
 EncodedTraversal encode_degree(RangeEncoder& encoder, const SurfaceComplex& complex, Focus focus,
-                               std::uint64_t corners, bool trace, TraversalNumbering numbering) {
+                               std::uint64_t corners, bool trace, TraversalNumbering numbering, std::uint8_t revision) {
   EncodedTraversal out;
   Encoded encoded = encode(complex, focus, trace ? &out.trace : nullptr, {numbering.vertices, numbering.faces});
   const Header header = Header::of(encoded.symbols, focus, encoded.components);
   const double before = encoder.bits_spent();
-  write_header(encoder, header);
+  write_header(encoder, header, revision);
   const double after_header = encoder.bits_spent();
-  SymbolCoder coder(header, corners);
+  SymbolCoder coder(header, corners, revision);
   out.step_bits.assign(encoded.step_labels.size(), 0.0);
   std::size_t step = 0;
   double sum = 0;
@@ -59,7 +59,7 @@ EncodedTraversal encode_degree(RangeEncoder& encoder, const SurfaceComplex& comp
 }
 
 DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& limits, const StreamPlace& place,
-                               bool trace) {
+                               bool trace, std::uint8_t revision) {
   DecodedTraversal out;
   TraceRecorder raw;  // vertices in order of creation; renumbered below
   if (trace) {
@@ -77,12 +77,12 @@ DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& lim
   std::uint64_t faces = 0, corners = 0, hole_corners = 0, degree_sum = 0;
   const std::uint64_t max_degree_sum = 2 * limits.corners;
   try {
-    const Header header = read_header(decoder);
+    const Header header = read_header(decoder, revision);
     if (header.components > limits.faces || std::uint64_t(header.components) * 3 > limits.corners)
       fail("more components than the mesh has faces");
     const double base = decoder.bits_spent();
     Machine machine(header.focus, trace ? &raw : nullptr);
-    SymbolCoder coder(header, limits.corners);
+    SymbolCoder coder(header, limits.corners, revision);
     // The steps just taken end at this point of the stream (traces only: bits_spent() takes a
     // logarithm, a tenth of the decoding time if done at every step).
     const auto mark = [&] {

@@ -22,7 +22,7 @@ std::vector<double> cumulative(std::span<const double> bits) {
 }  // namespace
 
 EncodedTraversal encode_face_fixer(RangeEncoder& encoder, const SurfaceComplex& complex, bool decoder_order,
-                                   bool trace, TraversalNumbering numbering, bool quad_grids) {
+                                   bool trace, TraversalNumbering numbering, bool quad_grids, std::uint8_t revision) {
   if (quad_grids && decoder_order) throw std::logic_error("face fixer: quad grids are coded in encoder order only");
   EncodedTraversal out;
   QuadGrids grids;
@@ -31,8 +31,8 @@ EncodedTraversal encode_face_fixer(RangeEncoder& encoder, const SurfaceComplex& 
                                              ff::TraceNumbering{numbering.vertices, numbering.faces},
                                              quad_grids ? &grids : nullptr);
   const double before = encoder.bits_spent();
-  const std::vector<double> bits = decoder_order ? write_face_fixer_labels_decoder_order(encoder, traversal.code)
-                                                 : write_face_fixer_labels(encoder, traversal.code);
+  const std::vector<double> bits = decoder_order ? write_face_fixer_labels_decoder_order(encoder, traversal.code, revision)
+                                                 : write_face_fixer_labels(encoder, traversal.code, revision);
   out.label_bits = encoder.bits_spent() - before;
   out.step_bits = cumulative(bits);
   out.components = traversal.code.component_sizes.size();
@@ -64,21 +64,21 @@ EncodedTraversal encode_face_fixer(RangeEncoder& encoder, const SurfaceComplex& 
 }
 
 DecodedTraversal decode_face_fixer(RangeDecoder& decoder, bool decoder_order, const TraversalLimits& limits,
-                                   const StreamPlace& place, bool trace) {
+                                   const StreamPlace& place, bool trace, std::uint8_t revision) {
   DecodedTraversal out;
   const std::uint64_t max_labels = limits.corners + limits.faces + 1;
   const ff::DecodeLimits decode_limits{limits.corners, limits.faces, limits.corners};
   TraceObserver* observer = trace ? &out.trace : nullptr;
   ff::DecodedFaces decoded;
   if (!decoder_order) {
-    FaceFixerLabels labels = read_face_fixer_labels(decoder, max_labels, place.source, place.offset);
+    FaceFixerLabels labels = read_face_fixer_labels(decoder, max_labels, place.source, place.offset, revision);
     ff::VectorLabelSource source(labels.labels, place.source);
     decoded = ff::decode(source, labels.component_sizes, decode_limits, observer);
     std::vector<double> reversed(labels.bits.rbegin(), labels.bits.rend());
     out.step_bits = cumulative(reversed);
   } else {
     const std::vector<std::uint32_t> sizes = read_component_sizes(decoder, max_labels, place.source, place.offset);
-    DecoderOrderLabelSource source(decoder, place.source, place.offset);
+    DecoderOrderLabelSource source(decoder, place.source, place.offset, revision);
     decoded = ff::decode(source, sizes, decode_limits, observer);
     out.step_bits = cumulative(source.bits());
   }

@@ -22,11 +22,13 @@ constexpr std::uint32_t kEdgebreakerSymbols = 6;
 constexpr unsigned kOrder = 3;
 
 // The binary trees (label_model.h), most frequent labels first.
-LabelModel encoder_order_model() {
-  return LabelModel(kEncoderSymbols, kOrder, LabelModel::chain({kR, kF4, kF3, kF5, kFc, kL, kE, kS}));
+// Revision 1 and later: the decisions learn after every bit (label_model.h).
+LabelModel encoder_order_model(std::uint8_t revision) {
+  return LabelModel(kEncoderSymbols, kOrder, LabelModel::chain({kR, kF4, kF3, kF5, kFc, kL, kE, kS}), revision >= 1);
 }
-LabelModel decoder_order_model() {
-  return LabelModel(kDecoderSymbols, kOrder, LabelModel::chain({dR, dF4, dF3, dF5, dF6, dL, dE, dS, dH, dM}));
+LabelModel decoder_order_model(std::uint8_t revision) {
+  return LabelModel(kDecoderSymbols, kOrder, LabelModel::chain({dR, dF4, dF3, dF5, dF6, dL, dE, dS, dH, dM}),
+                    revision >= 1);
 }
 LabelModel edgebreaker_model() {
   using eb::Op;
@@ -67,9 +69,9 @@ std::vector<std::uint32_t> read_component_sizes(RangeDecoder& decoder, std::uint
 
 // --- Face Fixer, encoder order -------------------------------------------------------------
 
-std::vector<double> write_face_fixer_labels(RangeEncoder& encoder, const ff::Code& code) {
+std::vector<double> write_face_fixer_labels(RangeEncoder& encoder, const ff::Code& code, std::uint8_t revision) {
   write_component_sizes(encoder, code.component_sizes);
-  LabelModel symbols = encoder_order_model();
+  LabelModel symbols = encoder_order_model(revision);
   EscapeIntegerModel holes, stack_positions, offsets, lengths, grid_right, grid_left, grid_height;
   std::vector<double> bits;
   bits.reserve(code.labels.size());
@@ -121,12 +123,12 @@ std::vector<double> write_face_fixer_labels(RangeEncoder& encoder, const ff::Cod
 }
 
 FaceFixerLabels read_face_fixer_labels(RangeDecoder& decoder, std::uint64_t max_labels, const std::string& source,
-                                       std::uint64_t stream_offset) {
+                                       std::uint64_t stream_offset, std::uint8_t revision) {
   FaceFixerLabels out;
   out.component_sizes = read_component_sizes(decoder, max_labels, source, stream_offset);
   std::uint64_t total = 0;
   for (const std::uint32_t size : out.component_sizes) total += size;
-  LabelModel symbols = encoder_order_model();
+  LabelModel symbols = encoder_order_model(revision);
   EscapeIntegerModel holes, stack_positions, offsets, lengths, grid_right, grid_left, grid_height;
   out.labels.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(total, 1u << 20)));
   // A symbol read ahead (after F4 or F5) that starts the next label, and the bit reading
@@ -268,9 +270,10 @@ std::uint32_t decoder_symbol(const ff::Label& label) {
 
 }  // namespace
 
-std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder, const ff::Code& code) {
+std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder, const ff::Code& code,
+                                                         std::uint8_t revision) {
   write_component_sizes(encoder, code.component_sizes);
-  LabelModel symbols = decoder_order_model();
+  LabelModel symbols = decoder_order_model(revision);
   EscapeIntegerModel large_faces;
   std::vector<double> bits(code.labels.size());
   for (std::size_t t = code.labels.size(); t-- > 0;) {
@@ -290,11 +293,12 @@ std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder,
   return bits;
 }
 
-DecoderOrderLabelSource::DecoderOrderLabelSource(RangeDecoder& decoder, std::string source, std::uint64_t stream_offset)
+DecoderOrderLabelSource::DecoderOrderLabelSource(RangeDecoder& decoder, std::string source, std::uint64_t stream_offset,
+                                                 std::uint8_t revision)
     : decoder_(decoder),
       source_(std::move(source)),
       stream_offset_(stream_offset),
-      symbols_(std::make_unique<LabelModel>(decoder_order_model())) {}
+      symbols_(std::make_unique<LabelModel>(decoder_order_model(revision))) {}
 
 DecoderOrderLabelSource::~DecoderOrderLabelSource() = default;
 

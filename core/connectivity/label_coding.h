@@ -36,7 +36,8 @@ class LabelModel;
 
 // --- Face Fixer, encoder order -------------------------------------------------------------
 // Component sizes, then the labels.
-std::vector<double> write_face_fixer_labels(RangeEncoder& encoder, const face_fixer::Code& code);
+// revision: the connectivity revision (connectivity.h), which chooses the label models.
+std::vector<double> write_face_fixer_labels(RangeEncoder& encoder, const face_fixer::Code& code, std::uint8_t revision);
 
 struct FaceFixerLabels {
   std::vector<face_fixer::Label> labels;
@@ -45,15 +46,16 @@ struct FaceFixerLabels {
 };
 // Reads at most max_labels labels in all; throws ps::Error(source, byte offset) on nonsense.
 FaceFixerLabels read_face_fixer_labels(RangeDecoder& decoder, std::uint64_t max_labels, const std::string& source,
-                                       std::uint64_t stream_offset);
+                                       std::uint64_t stream_offset, std::uint8_t revision);
 
 // --- Face Fixer, decoder order ------------------------------------------------------------
-std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder, const face_fixer::Code& code);
+std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder, const face_fixer::Code& code,
+                                                         std::uint8_t revision);
 
 // Component sizes (read by read_component_sizes first), then labels pulled by the decoder.
 class DecoderOrderLabelSource final : public face_fixer::LabelSource {
  public:
-  DecoderOrderLabelSource(RangeDecoder& decoder, std::string source, std::uint64_t stream_offset);
+  DecoderOrderLabelSource(RangeDecoder& decoder, std::string source, std::uint64_t stream_offset, std::uint8_t revision);
   ~DecoderOrderLabelSource() override;
   face_fixer::Label next(const face_fixer::DecoderView& view) override;
   Location where() const override;

@@ -5,8 +5,14 @@
 #include <stdexcept>
 
 namespace ps::connectivity {
+namespace {
+// Revision 1's adaptation (FastBitModel): measured on the shared meshes, 4 and 1024 code the
+// small polygon meshes 5 to 7 % smaller than revision 0 and keep the bunny below Table 3.3
+// (a limit of 256 is 0.01 bpv better on the small meshes and 0.04 worse on the bunny).
+constexpr std::uint32_t kFastIncrement = 4, kFastLimit = 1024;
+}  // namespace
 
-LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree)
+LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, bool per_bit)
     : symbol_count_(symbol_count), tree_(std::move(tree)) {
   if (symbol_count < 2 || symbol_count > 64 || tree_.order.size() != symbol_count || tree_.nodes.size() + 1 != symbol_count)
     throw std::logic_error("label model: the tree must have every symbol once");
@@ -31,7 +37,11 @@ LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree)
     links_.push_back({node_of(node.begin, node.split), node_of(node.split, node.end), mask(node.begin, node.split),
                       mask(node.split, node.end)});
   if (tree_.nodes[0].begin != 0 || tree_.nodes[0].end != symbol_count) throw std::logic_error("label model: bad root");
-  models_.resize(std::size_t(context_count_) * tree_.nodes.size());
+  const std::size_t models = std::size_t(context_count_) * tree_.nodes.size();
+  if (per_bit)
+    fast_.assign(models, FastBitModel(kFastIncrement, kFastLimit));
+  else
+    models_.resize(models);
 }
 
 LabelModel::Tree LabelModel::chain(std::initializer_list<std::uint32_t> order) {
@@ -44,7 +54,19 @@ LabelModel::Tree LabelModel::chain(std::initializer_list<std::uint32_t> order) {
 
 void LabelModel::encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
   if (!(allowed >> symbol & 1)) throw std::logic_error("label model: encoding an impossible symbol");
-  BitModel* models = context_models();
+  if (fast_.empty())
+    encode_with(models_.data() + context_base(), encoder, symbol, allowed);
+  else
+    encode_with(fast_.data() + context_base(), encoder, symbol, allowed);
+}
+
+std::uint32_t LabelModel::decode(RangeDecoder& decoder, std::uint64_t allowed) {
+  return fast_.empty() ? decode_with(models_.data() + context_base(), decoder, allowed)
+                       : decode_with(fast_.data() + context_base(), decoder, allowed);
+}
+
+template <typename Model>
+void LabelModel::encode_with(Model* models, RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
   const std::uint32_t leaf = leaf_of_[symbol];
   for (std::uint32_t node = 0; node != kLeaf;) {
     const bool right = leaf >= tree_.nodes[node].split;
@@ -55,8 +77,8 @@ void LabelModel::encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64
   push(symbol);
 }
 
-std::uint32_t LabelModel::decode(RangeDecoder& decoder, std::uint64_t allowed) {
-  BitModel* models = context_models();
+template <typename Model>
+std::uint32_t LabelModel::decode_with(Model* models, RangeDecoder& decoder, std::uint64_t allowed) {
   std::uint32_t node = 0;
   for (;;) {
     const Links& links = links_[node];

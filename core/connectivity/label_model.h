@@ -36,7 +36,9 @@ class LabelModel {
     std::vector<Node> nodes;
   };
 
-  LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree);
+  // per_bit: every decision is a FastBitModel (learns after every bit; connectivity revision
+  // 1) instead of a BitModel (periodic updates; revision 0).
+  LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, bool per_bit = false);
 
   // `allowed` (bit s = symbol s possible) defaults to everything.
   void encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed = ~0ull);
@@ -53,7 +55,11 @@ class LabelModel {
   };
   static constexpr std::uint32_t kLeaf = 0xFFFFFFFFu;
 
-  BitModel* context_models() { return models_.data() + std::size_t(context_) * tree_.nodes.size(); }
+  std::size_t context_base() const { return std::size_t(context_) * tree_.nodes.size(); }
+  template <typename Model>
+  void encode_with(Model* models, RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
+  template <typename Model>
+  std::uint32_t decode_with(Model* models, RangeDecoder& decoder, std::uint64_t allowed);
   void push(std::uint32_t symbol) { context_ = (context_ * symbol_count_ + symbol) % context_count_; }
 
   std::uint32_t symbol_count_;
@@ -61,7 +67,8 @@ class LabelModel {
   Tree tree_;
   std::vector<std::uint32_t> leaf_of_;  // symbol -> position in tree_.order
   std::vector<Links> links_;
-  std::vector<BitModel> models_;
+  std::vector<BitModel> models_;      // revision 0
+  std::vector<FastBitModel> fast_;    // revision 1
   std::uint32_t context_ = 0;
 };
 

@@ -92,10 +92,11 @@ EncodedTraversal connectivity::encode_traversal(RangeEncoder& encoder, const Sur
   switch (options.coder) {
     case ConnectivityCoder::edgebreaker: return encode_edgebreaker(encoder, complex, trace, numbering);
     case ConnectivityCoder::degree:
-      return encode_degree(encoder, complex, static_cast<degree::Focus>(options.focus), corners, trace, numbering);
+      return encode_degree(encoder, complex, static_cast<degree::Focus>(options.focus), corners, trace, numbering,
+                           options.revision);
     default:
       return encode_face_fixer(encoder, complex, options.coder == ConnectivityCoder::face_fixer_decoder_order, trace,
-                               numbering, options.coder == ConnectivityCoder::face_fixer_quad_grids);
+                               numbering, options.coder == ConnectivityCoder::face_fixer_quad_grids, options.revision);
   }
 }
 
@@ -163,6 +164,8 @@ CodedMesh encode_mesh(const IndexedMesh& mesh, const ConnectivityOptions& option
 
   CodedMesh coded;
   coded.coder = options.coder;
+  if (options.revision > kLatestConnectivityRevision) throw std::logic_error("unknown connectivity revision");
+  coded.revision = options.revision;
   coded.keeps_order = options.keep_order;
   coded.vertex_count = position_count;
   coded.face_count = static_cast<std::uint32_t>(mesh.face_count());
@@ -233,10 +236,12 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source, Trace
   DecodedTraversal traversal;
   switch (coded.coder) {
     case ConnectivityCoder::edgebreaker: traversal = decode_edgebreaker(decoder, limits, place, trace != nullptr); break;
-    case ConnectivityCoder::degree: traversal = decode_degree(decoder, limits, place, trace != nullptr); break;
+    case ConnectivityCoder::degree:
+      traversal = decode_degree(decoder, limits, place, trace != nullptr, coded.revision);
+      break;
     default:
       traversal = decode_face_fixer(decoder, coded.coder == ConnectivityCoder::face_fixer_decoder_order, limits, place,
-                                    trace != nullptr);
+                                    trace != nullptr, coded.revision);
   }
   const std::uint32_t positions = coded.vertex_count;
   std::uint32_t referenced = 0;

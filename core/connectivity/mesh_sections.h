@@ -84,9 +84,9 @@ EncodedTraversal encode_traversal(RangeEncoder& encoder, const SurfaceComplex& c
                                   TraversalNumbering numbering);
 
 EncodedTraversal encode_face_fixer(RangeEncoder& encoder, const SurfaceComplex& complex, bool decoder_order,
-                                   bool trace, TraversalNumbering numbering, bool quad_grids = false);
+                                   bool trace, TraversalNumbering numbering, bool quad_grids, std::uint8_t revision);
 DecodedTraversal decode_face_fixer(RangeDecoder& decoder, bool decoder_order, const TraversalLimits& limits,
-                                   const StreamPlace& place, bool trace);
+                                   const StreamPlace& place, bool trace, std::uint8_t revision);
 
 EncodedTraversal encode_edgebreaker(RangeEncoder& encoder, const SurfaceComplex& polygons, bool trace,
                                     TraversalNumbering numbering);

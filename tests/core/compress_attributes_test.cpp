@@ -455,7 +455,11 @@ TEST(CompressContainer, Version2FilesStillDecode) {
 TEST(CompressGolden, ADecoratedMeshFileDecodesAndReencodesByteForByte) {
   const IndexedMesh mesh = decorate(coding_fixtures::mixed_polygons(3, 2));
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/compress/golden_decorated.pscm";
-  const Bytes encoded = write_coded_mesh(encode_mesh(mesh, lossless()));
+  // Frozen with connectivity revision 0 (the file predates revision 1): this test is about the
+  // attribute section, the connectivity goldens freeze each revision.
+  ConnectivityOptions options = lossless();
+  options.revision = 0;
+  const Bytes encoded = write_coded_mesh(encode_mesh(mesh, options));
   if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN"))
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
   std::ifstream in(path, std::ios::binary);

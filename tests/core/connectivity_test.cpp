@@ -404,16 +404,23 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// Revision 0 files (golden_<coder>.pscm, written before the connectivity revision existed) and
+// revision 1 files (golden_r1_<coder>.pscm): both decode, and both revisions still encode
+// byte for byte.
 TEST(ConnectivityGolden, Version3FilesDecodeAndReencodeByteForByte) {
   const IndexedMesh mesh = golden_mesh();
   const bool regenerate = std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr;
+  for (const std::uint8_t revision : {std::uint8_t{0}, std::uint8_t{1}})
   for (const auto coder : kCoders) {
     for (const bool keep_order : {false, true}) {
       const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_" +
+                               (revision == 0 ? "" : "r1_") +
                                std::string(connectivity_coder_name(coder)) + (keep_order ? "_ordered" : "") + ".pscm";
       SCOPED_TRACE(path);
       ConnectivityStats stats;
-      const std::vector<std::uint8_t> encoded = write_coded_mesh(encode_mesh(mesh, with(coder, keep_order), nullptr, &stats));
+      ConnectivityOptions options = with(coder, keep_order);
+      options.revision = revision;
+      const std::vector<std::uint8_t> encoded = write_coded_mesh(encode_mesh(mesh, options, nullptr, &stats));
       EXPECT_EQ(stats.handles, 1u);
       EXPECT_EQ(stats.cut_copies, 3u);  // the bowtie's centre and the fin edge's two ends
       EXPECT_EQ(stats.quad_grids, coder == ConnectivityCoder::face_fixer_quad_grids ? 1u : 0u);
@@ -423,10 +430,25 @@ TEST(ConnectivityGolden, Version3FilesDecodeAndReencodeByteForByte) {
       const std::vector<std::uint8_t> golden = read_bytes(path);
       ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
       EXPECT_EQ(encoded, golden) << "the bitstream changed: bump the version or keep decoding the old one";
-      const IndexedMesh decoded = decode_mesh(read_coded_mesh(golden, path), path);
+      const CodedMesh read = read_coded_mesh(golden, path);
+      EXPECT_EQ(read.revision, revision);
+      const IndexedMesh decoded = decode_mesh(read, path);
       const MeshComparison comparison = compare_meshes(mesh, decoded, keep_order ? CompareOptions{} : up_to_order());
       EXPECT_TRUE(comparison.equal) << comparison.first_difference;
     }
+  }
+}
+
+TEST(ConnectivityGolden, UnknownRevisionsAreRefused) {
+  std::vector<std::uint8_t> bytes = write_coded_mesh(encode_mesh(golden_mesh(), with(ConnectivityCoder::face_fixer)));
+  bytes[6] = static_cast<std::uint8_t>((bytes[6] & 0x0F) | (kLatestConnectivityRevision + 1) << 4);
+  try {
+    read_coded_mesh(bytes, "r.pscm");
+    ADD_FAILURE() << "an unknown revision was read";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()), "r.pscm: byte 6: unknown connectivity revision " +
+                                             std::to_string(kLatestConnectivityRevision + 1) + " (expected at most " +
+                                             std::to_string(kLatestConnectivityRevision) + ")");
   }
 }
 
@@ -449,7 +471,10 @@ TEST(ConnectivityGolden, Version2FilesStillDecode) {
   ASSERT_EQ(old.size() > 6 ? old[4] : 0, 2);
   const CodedMesh coded = read_coded_mesh(old, path);
   EXPECT_TRUE(coded.attributes.empty());
-  const CodedMesh now = encode_mesh(golden_mesh(), with(ConnectivityCoder::face_fixer));
+  EXPECT_EQ(coded.revision, 0);
+  ConnectivityOptions revision0 = with(ConnectivityCoder::face_fixer);
+  revision0.revision = 0;
+  const CodedMesh now = encode_mesh(golden_mesh(), revision0);
   EXPECT_EQ(now.connectivity, coded.connectivity);
   // Its geometry uses the corrector contexts of revision 0 (no spreads) and decodes to exactly
   // what today's encoding decodes to.
@@ -457,6 +482,11 @@ TEST(ConnectivityGolden, Version2FilesStillDecode) {
   EXPECT_EQ(now.geometry.revision, CodedGeometry::kLatestRevision);
   const MeshComparison comparison = compare_meshes(decode_mesh(now, "now"), decode_mesh(coded, path));
   EXPECT_TRUE(comparison.equal) << comparison.first_difference;
+  // Today's revision codes the same mesh in fewer bytes and decodes to the same mesh.
+  const CodedMesh latest = encode_mesh(golden_mesh(), with(ConnectivityCoder::face_fixer));
+  EXPECT_EQ(latest.revision, kLatestConnectivityRevision);
+  EXPECT_NE(latest.connectivity, coded.connectivity);
+  EXPECT_TRUE(compare_meshes(decode_mesh(latest, "latest"), decode_mesh(coded, path)).equal);
 }
 
 }  // namespace

@@ -501,7 +501,7 @@ TEST(DegreeCoder, ImpossibleStreamsNameTheByteAndWhatWasWrong) {
     header.face_mask = 2;
     header.vertex_mask = 2;
     header.components = 1000;
-    degree::write_header(encoder, header);
+    degree::write_header(encoder, header, kLatestConnectivityRevision);
     CodedMesh bad = coded;
     bad.connectivity = encoder.finish();
     const std::string message = error_of([&] { decode_mesh(bad, "c.pscm"); });
@@ -535,21 +535,29 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// Revision 0 (golden_degree-*.pscm, before the connectivity revision existed) and revision 1
+// (golden_r1_degree-*.pscm, decisions learning after every bit).
 TEST(DegreeCoder, GoldenFilesDecodeAndReencodeByteForByte) {
   const IndexedMesh mesh = golden_mesh();
   const bool regenerate = std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr;
+  for (const std::uint8_t revision : {std::uint8_t{0}, std::uint8_t{1}})
   for (const Focus focus : kFoci) {
     for (const bool keep_order : {false, true}) {
-      const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_degree-" + focus_name(focus) +
-                               (keep_order ? "_ordered" : "") + ".pscm";
+      const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_" +
+                               (revision == 0 ? "" : "r1_") + "degree-" +
+                               focus_name(focus) + (keep_order ? "_ordered" : "") + ".pscm";
       SCOPED_TRACE(path);
-      const std::vector<std::uint8_t> encoded = write_coded_mesh(encode_mesh(mesh, degree_options(focus, keep_order)));
+      ConnectivityOptions options = degree_options(focus, keep_order);
+      options.revision = revision;
+      const std::vector<std::uint8_t> encoded = write_coded_mesh(encode_mesh(mesh, options));
       if (regenerate)
         std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
       const std::vector<std::uint8_t> golden = read_bytes(path);
       ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
       EXPECT_EQ(encoded, golden) << "the bitstream changed: bump the version or keep decoding the old one";
-      const IndexedMesh decoded = decode_mesh(read_coded_mesh(golden, path), path);
+      const CodedMesh read = read_coded_mesh(golden, path);
+      EXPECT_EQ(read.revision, revision);
+      const IndexedMesh decoded = decode_mesh(read, path);
       const MeshComparison comparison = compare_meshes(mesh, decoded, keep_order ? CompareOptions{} : up_to_order());
       EXPECT_TRUE(comparison.equal) << comparison.first_difference;
     }

@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 
+#include "core/connectivity/connectivity.h"
 #include "core/connectivity/face_fixer.h"
 #include "core/connectivity/label_coding.h"
 #include "core/connectivity/mesh_sections.h"
@@ -129,7 +130,7 @@ void expect_section_round_trip(const SurfaceComplex& complex, ConnectivityTestMo
   connectivity::EncodedTraversal encoded =
       mode == ConnectivityTestMode::edgebreaker
           ? connectivity::encode_edgebreaker(encoder, complex, false, {})
-          : connectivity::encode_face_fixer(encoder, complex, mode == ConnectivityTestMode::decoder_order, false, {});
+          : connectivity::encode_face_fixer(encoder, complex, mode == ConnectivityTestMode::decoder_order, false, {}, false, kLatestConnectivityRevision);
   const std::vector<std::uint8_t> bytes = encoder.finish();
   RangeDecoder decoder(bytes);
   const connectivity::TraversalLimits limits{complex.face_count, complex.halfedge_count()};
@@ -137,7 +138,7 @@ void expect_section_round_trip(const SurfaceComplex& complex, ConnectivityTestMo
   const connectivity::DecodedTraversal decoded =
       mode == ConnectivityTestMode::edgebreaker
           ? connectivity::decode_edgebreaker(decoder, limits, place, false)
-          : connectivity::decode_face_fixer(decoder, mode == ConnectivityTestMode::decoder_order, limits, place, false);
+          : connectivity::decode_face_fixer(decoder, mode == ConnectivityTestMode::decoder_order, limits, place, false, kLatestConnectivityRevision);
   EXPECT_TRUE(decoder.consumed_exactly());
   FaceCycles expected = encoded.faces;
   const auto order = connectivity::renumber_by_first_reference(expected, complex.vertex_count);
@@ -165,16 +166,18 @@ TEST(FaceFixerCoding, EdgebreakerSectionsRecoverPolygonsExactly) {
 TEST(FaceFixerCoding, LabelsSurviveTheArithmeticCoderInBothOrders) {
   const SurfaceComplex complex = complex_of(coding_fixtures::concatenate(coding_fixtures::holed_slab(2), coding_fixtures::prism(9)));
   const ff::Traversal traversal = ff::encode(complex);
-  RangeEncoder encoder;
-  const auto bits = connectivity::write_face_fixer_labels(encoder, traversal.code);
-  ASSERT_EQ(bits.size(), traversal.code.labels.size());
-  const auto bytes = encoder.finish();
-  RangeDecoder decoder(bytes);
-  const auto read = connectivity::read_face_fixer_labels(decoder, 1u << 20, "test", 0);
-  EXPECT_EQ(read.labels, traversal.code.labels);
-  EXPECT_EQ(read.component_sizes, traversal.code.component_sizes);
-  ASSERT_EQ(read.bits.size(), bits.size());
-  for (std::size_t i = 0; i < bits.size(); ++i) EXPECT_NEAR(read.bits[i], bits[i], 1e-9) << i;
+  for (const std::uint8_t revision : {std::uint8_t{0}, kLatestConnectivityRevision}) {
+    RangeEncoder encoder;
+    const auto bits = connectivity::write_face_fixer_labels(encoder, traversal.code, revision);
+    ASSERT_EQ(bits.size(), traversal.code.labels.size());
+    const auto bytes = encoder.finish();
+    RangeDecoder decoder(bytes);
+    const auto read = connectivity::read_face_fixer_labels(decoder, 1u << 20, "test", 0, revision);
+    EXPECT_EQ(read.labels, traversal.code.labels);
+    EXPECT_EQ(read.component_sizes, traversal.code.component_sizes);
+    ASSERT_EQ(read.bits.size(), bits.size());
+    for (std::size_t i = 0; i < bits.size(); ++i) EXPECT_NEAR(read.bits[i], bits[i], 1e-9) << i;
+  }
 }
 
 TEST(FaceFixerCoding, RegularQuadGridsCostFewBits) {
@@ -182,7 +185,7 @@ TEST(FaceFixerCoding, RegularQuadGridsCostFewBits) {
   const SurfaceComplex complex = complex_of(coding_fixtures::torus(60, 60));
   for (const bool decoder_order : {false, true}) {
     RangeEncoder encoder;
-    const auto encoded = connectivity::encode_face_fixer(encoder, complex, decoder_order, false, {});
+    const auto encoded = connectivity::encode_face_fixer(encoder, complex, decoder_order, false, {}, false, kLatestConnectivityRevision);
     EXPECT_LT(encoded.label_bits / complex.vertex_count, 0.5) << decoder_order;
   }
 }
@@ -201,7 +204,7 @@ bool decodes(std::span<const std::uint8_t> bytes, ConnectivityTestMode mode, con
     RangeDecoder decoder(bytes);
     const connectivity::StreamPlace place{"damaged", 0};
     if (mode == ConnectivityTestMode::edgebreaker) connectivity::decode_edgebreaker(decoder, limits, place, true);
-    else connectivity::decode_face_fixer(decoder, mode == ConnectivityTestMode::decoder_order, limits, place, true);
+    else connectivity::decode_face_fixer(decoder, mode == ConnectivityTestMode::decoder_order, limits, place, true, kLatestConnectivityRevision);
     return decoder.consumed_exactly();  // what decode_mesh requires after the last section
   } catch (const Error&) {
     return false;
@@ -217,7 +220,7 @@ TEST(FaceFixerCoding, DamagedSectionsFailCleanly) {
     SCOPED_TRACE(int(mode));
     RangeEncoder encoder;
     if (mode == ConnectivityTestMode::edgebreaker) connectivity::encode_edgebreaker(encoder, complex, false, {});
-    else connectivity::encode_face_fixer(encoder, complex, mode == ConnectivityTestMode::decoder_order, false, {});
+    else connectivity::encode_face_fixer(encoder, complex, mode == ConnectivityTestMode::decoder_order, false, {}, false, kLatestConnectivityRevision);
     const std::vector<std::uint8_t> bytes = encoder.finish();
     ASSERT_TRUE(decodes(bytes, mode, limits));
     // Every truncation fails cleanly. (One cut inside the final bytes can still decode to
