@@ -34,8 +34,14 @@ class FastBitModel {
     zero_count_ = 1;
     bit_count_ = 2;
     zero_probability_ = 1u << (kPrecisionBits - 1);
+    seen_ = 0;
   }
+  // Bits coded so far, saturating at 2^16 - 1 (callers choose between contexts by it).
+  std::uint32_t seen() const { return seen_; }
   double probability_of_zero() const { return static_cast<double>(zero_probability_) / (1u << kPrecisionBits); }
+
+  // Learns a bit coded elsewhere (another context's model coded it).
+  void observe(bool bit) { count(bit); }
 
   void encode(RangeEncoder& encoder, bool bit) {
     const std::uint32_t split = zero_probability_ * (encoder.length_ >> kPrecisionBits);
@@ -59,6 +65,7 @@ class FastBitModel {
  private:
   static constexpr unsigned kPrecisionBits = 15;
   void count(bool bit) {
+    if (seen_ < 0xFFFFu) ++seen_;
     if (!bit) zero_count_ += increment_;
     bit_count_ += increment_;
     if (bit_count_ > limit_) {
@@ -71,6 +78,7 @@ class FastBitModel {
     zero_probability_ = std::clamp<std::uint32_t>(probability, 1, (1u << kPrecisionBits) - 1);
   }
   std::uint16_t increment_, limit_;
+  std::uint16_t seen_ = 0;
   std::uint32_t zero_probability_ = 0;  // of 2^15
   std::uint32_t zero_count_ = 0;
   std::uint32_t bit_count_ = 0;

@@ -10,6 +10,12 @@ namespace {
 // small polygon meshes 5 to 7 % smaller than revision 0 and keep the bunny below Table 3.3
 // (a limit of 256 is 0.01 bpv better on the small meshes and 0.04 worse on the bunny).
 constexpr std::uint32_t kFastIncrement = 4, kFastLimit = 1024;
+// Revision 1: a decision of an order-3 context that has coded fewer than kYoung bits is coded
+// with the order-1 context's model (the previous label only) instead; both learn every bit.
+// Most of the 512 order-3 tables see a handful of labels on the small meshes: galleon 2.741 ->
+// 2.661, beethoven 3.095 -> 3.001 bpv (triceratops 2.224 -> 2.233); thresholds 2, 3, 8 and 16
+// measured 7.901, 7.904, 7.913 and 7.971 summed over the three, 4 gives 7.895.
+constexpr std::uint32_t kYoung = 4;
 }  // namespace
 
 LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, bool per_bit)
@@ -38,8 +44,10 @@ LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, bo
                       mask(node.split, node.end)});
   if (tree_.nodes[0].begin != 0 || tree_.nodes[0].end != symbol_count) throw std::logic_error("label model: bad root");
   const std::size_t models = std::size_t(context_count_) * tree_.nodes.size();
-  if (per_bit)
+  if (per_bit) {
     fast_.assign(models, FastBitModel(kFastIncrement, kFastLimit));
+    fast_low_.assign(std::size_t(symbol_count_) * tree_.nodes.size(), FastBitModel(kFastIncrement, kFastLimit));
+  }
   else
     models_.resize(models);
 }
@@ -57,12 +65,60 @@ void LabelModel::encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64
   if (fast_.empty())
     encode_with(models_.data() + context_base(), encoder, symbol, allowed);
   else
-    encode_with(fast_.data() + context_base(), encoder, symbol, allowed);
+    encode_fast(encoder, symbol, allowed);
+}
+
+void LabelModel::encode_fast(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
+  FastBitModel* high = fast_.data() + context_base();
+  FastBitModel* low = fast_low_.data() + std::size_t(last_) * tree_.nodes.size();
+  const std::uint32_t leaf = leaf_of_[symbol];
+  for (std::uint32_t node = 0; node != kLeaf;) {
+    const bool right = leaf >= tree_.nodes[node].split;
+    const Links& links = links_[node];
+    if ((links.left_mask & allowed) && (links.right_mask & allowed)) {
+      if (high[node].seen() >= kYoung) {
+        high[node].encode(encoder, right);
+        low[node].observe(right);
+      } else {
+        low[node].encode(encoder, right);
+        high[node].observe(right);
+      }
+    }
+    node = right ? links.right : links.left;
+  }
+  push(symbol);
+}
+
+std::uint32_t LabelModel::decode_fast(RangeDecoder& decoder, std::uint64_t allowed) {
+  FastBitModel* high = fast_.data() + context_base();
+  FastBitModel* low = fast_low_.data() + std::size_t(last_) * tree_.nodes.size();
+  std::uint32_t node = 0;
+  for (;;) {
+    const Links& links = links_[node];
+    const bool left_possible = links.left_mask & allowed, right_possible = links.right_mask & allowed;
+    bool right = !left_possible;
+    if (left_possible && right_possible) {
+      if (high[node].seen() >= kYoung) {
+        right = high[node].decode(decoder);
+        low[node].observe(right);
+      } else {
+        right = low[node].decode(decoder);
+        high[node].observe(right);
+      }
+    }
+    const std::uint32_t child = right ? links.right : links.left;
+    if (child == kLeaf) {
+      const Tree::Node& n = tree_.nodes[node];
+      const std::uint32_t symbol = tree_.order[right ? n.split : n.begin];
+      push(symbol);
+      return symbol;
+    }
+    node = child;
+  }
 }
 
 std::uint32_t LabelModel::decode(RangeDecoder& decoder, std::uint64_t allowed) {
-  return fast_.empty() ? decode_with(models_.data() + context_base(), decoder, allowed)
-                       : decode_with(fast_.data() + context_base(), decoder, allowed);
+  return fast_.empty() ? decode_with(models_.data() + context_base(), decoder, allowed) : decode_fast(decoder, allowed);
 }
 
 template <typename Model>

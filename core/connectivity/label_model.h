@@ -60,7 +60,12 @@ class LabelModel {
   void encode_with(Model* models, RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
   template <typename Model>
   std::uint32_t decode_with(Model* models, RangeDecoder& decoder, std::uint64_t allowed);
-  void push(std::uint32_t symbol) { context_ = (context_ * symbol_count_ + symbol) % context_count_; }
+  void push(std::uint32_t symbol) {
+    context_ = (context_ * symbol_count_ + symbol) % context_count_;
+    last_ = symbol;
+  }
+  void encode_fast(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
+  std::uint32_t decode_fast(RangeDecoder& decoder, std::uint64_t allowed);
 
   std::uint32_t symbol_count_;
   std::uint32_t context_count_;
@@ -69,6 +74,8 @@ class LabelModel {
   std::vector<Links> links_;
   std::vector<BitModel> models_;      // revision 0
   std::vector<FastBitModel> fast_;    // revision 1
+  std::vector<FastBitModel> fast_low_;  // revision 1: order-1 decisions, while order 3 is young
+  std::uint32_t last_ = 0;
   std::uint32_t context_ = 0;
 };
 
