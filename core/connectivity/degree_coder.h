@@ -70,6 +70,12 @@
 // come first, and the node before the gap, whose come last); merge indices in [0, stack
 // size - 1], merge offsets in [0, that boundary's slots - 1]. The component count comes first.
 //
+// Connectivity revision 1 (connectivity.h) keeps all of this but codes every decision with a
+// FastBitModel (learning after every bit): vertex entries as before, face entries as the same
+// kind of chain (most frequent entry first, named by 2 more header bits; impossible entries
+// skipped), add / split / merge as "add?" then "merge?" (only when both are possible), and the
+// hole flag (degree_models.cpp).
+//
 // Decoding is an exact replay of the same machine. Split offsets are located by walking from
 // both sides of the face in lock step, so a split costs the smaller part; merges walk the
 // stacked boundary (their number is the genus).
