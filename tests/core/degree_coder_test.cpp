@@ -457,9 +457,12 @@ TEST(DegreeCoder, DamagedInputEndsInAnErrorNeverACrash) {
   const IndexedMesh mesh =
       fixtures::disjoint_union(fixtures::disjoint_union(coding_fixtures::holed_slab(2), fixtures::bowtie()),
                                random_polygon_mesh(3));
+  for (const std::uint8_t revision : {std::uint8_t{0}, kLatestConnectivityRevision})
   for (const Focus focus : kFoci) {
-    SCOPED_TRACE(focus_name(focus));
-    const CodedMesh coded = encode_mesh(mesh, degree_options(focus));
+    SCOPED_TRACE(focus_name(focus) + " revision " + std::to_string(revision));
+    ConnectivityOptions options = degree_options(focus);
+    options.revision = revision;
+    const CodedMesh coded = encode_mesh(mesh, options);
     std::size_t failed = 0;
     for (std::size_t size = 0; size < coded.connectivity.size(); ++size) {
       CodedMesh damaged = coded;
