@@ -16,7 +16,7 @@ namespace ps::streamcode {
 namespace {
 
 constexpr char kMagic[4] = {'P', 'S', 'S', 'C'};
-constexpr std::uint8_t kQuantized = 1;
+constexpr std::uint8_t kQuantized = 1, kFloating = 2;
 constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
 
 template <typename T>
@@ -41,10 +41,12 @@ std::string hex(std::uint32_t value) {
 std::vector<std::uint8_t> header_bytes(const FileHeader& header) {
   std::vector<std::uint8_t> out(kMagic, kMagic + 4);
   put<std::uint16_t>(out, kVersion);
-  put<std::uint8_t>(out, kQuantized);
+  put<std::uint8_t>(out, header.floating ? kFloating : kQuantized);
   put<std::uint8_t>(out, static_cast<std::uint8_t>(header.bits));
-  for (const double x : header.box.min) put(out, x);
-  for (const double x : header.box.max) put(out, x);
+  if (!header.floating) {
+    for (const double x : header.box.min) put(out, x);
+    for (const double x : header.box.max) put(out, x);
+  }
   put<std::uint64_t>(out, header.vertices.value_or(kUnknown));
   put<std::uint64_t>(out, header.faces.value_or(kUnknown));
   put<std::uint32_t>(out, header.faces_per_block);
@@ -83,18 +85,26 @@ BlockReader::BlockReader(std::span<const std::uint8_t> bytes, std::string name)
     throw Error(source(), Location::byte(4), "unsupported streaming-coder version " + std::to_string(version) +
                                                       " (this build reads version " + std::to_string(kVersion) + ")");
   const std::uint64_t mode_at = cursor_.offset();
-  if (cursor_.read_le<std::uint8_t>("the mode") != kQuantized)
-    throw Error(source(), Location::byte(mode_at), "unknown position mode (expected 1, quantized)");
+  const auto mode = cursor_.read_le<std::uint8_t>("the mode");
+  if (mode != kQuantized && mode != kFloating)
+    throw Error(source(), Location::byte(mode_at),
+                "unknown position mode " + std::to_string(mode) + " (expected 1, quantized, or 2, float)");
+  header_.floating = mode == kFloating;
   const std::uint64_t bits_at = cursor_.offset();
   header_.bits = cursor_.read_le<std::uint8_t>("the quantization bits");
-  if (header_.bits < 8 || header_.bits > 24)
-    throw Error(source(), Location::byte(bits_at), "quantization bits must be 8..24, not " + std::to_string(header_.bits));
-  const std::uint64_t box_at = cursor_.offset();
-  for (double& x : header_.box.min) x = cursor_.read_le<double>("the bounding box");
-  for (double& x : header_.box.max) x = cursor_.read_le<double>("the bounding box");
-  for (int k = 0; k < 3; ++k)
-    if (!std::isfinite(header_.box.min[k]) || !std::isfinite(header_.box.max[k]) || header_.box.min[k] > header_.box.max[k])
-      throw Error(source(), Location::byte(box_at), "the bounding box must be finite with min <= max");
+  if ((header_.bits < 8 && !(header_.floating && header_.bits == 0)) || header_.bits > 24)
+    throw Error(source(), Location::byte(bits_at),
+                std::string(header_.floating ? "float precision bits must be 0 (lossless) or 8..24, not "
+                                             : "quantization bits must be 8..24, not ") +
+                    std::to_string(header_.bits));
+  if (!header_.floating) {
+    const std::uint64_t box_at = cursor_.offset();
+    for (double& x : header_.box.min) x = cursor_.read_le<double>("the bounding box");
+    for (double& x : header_.box.max) x = cursor_.read_le<double>("the bounding box");
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(header_.box.min[k]) || !std::isfinite(header_.box.max[k]) || header_.box.min[k] > header_.box.max[k])
+        throw Error(source(), Location::byte(box_at), "the bounding box must be finite with min <= max");
+  }
   const auto vertices = cursor_.read_le<std::uint64_t>("the vertex count");
   const auto faces = cursor_.read_le<std::uint64_t>("the face count");
   if (vertices != kUnknown) header_.vertices = vertices;

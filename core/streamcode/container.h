@@ -19,8 +19,9 @@ inline constexpr std::uint16_t kVersion = 2;
 inline constexpr std::uint32_t kMaxBlockOps = 1u << 20;
 
 struct FileHeader {
-  unsigned bits = 16;
-  BoundingBox box;
+  bool floating = false;  // mode 2, the bounding-box-less float coding (no box); else mode 1
+  unsigned bits = 16;     // mode 1: 8..24; mode 2: 0 (lossless) or 8..24
+  BoundingBox box;        // mode 1 only
   std::optional<std::uint64_t> vertices, faces;
   std::uint32_t faces_per_block = 8192;
   std::vector<std::string> comments;

@@ -12,6 +12,7 @@
 #include "core/geometry/geometry.h"
 #include "core/streamcode/container.h"
 #include "core/streamcode/models.h"
+#include "core/streamcode/positions.h"
 #include "core/streamcode/streamcode.h"
 
 namespace ps {
@@ -22,14 +23,11 @@ using geometry::Rule;
 
 class Decoder {
  public:
-  Decoder(BlockReader& reader, StreamSink& sink) : reader_(reader), sink_(sink) {
-    const FileHeader& header = reader.header();
-    grid_.bits = header.bits;
-    grid_.convention = QuantizationConvention::polystream;
-    grid_.min = header.box.min;
-    grid_.max = header.box.max;
-    for (int k = 0; k < 3; ++k) top_[k] = static_cast<std::int32_t>(grid_.top(k));
-  }
+  Decoder(BlockReader& reader, StreamSink& sink)
+      : reader_(reader),
+        sink_(sink),
+        positions_(reader.header().floating ? Positions::floating(reader.header().bits)
+                                            : Positions::quantized(reader.header().box, reader.header().bits)) {}
 
   StreamDecodeResult run() {
     const FileHeader& header = reader_.header();
@@ -37,7 +35,8 @@ class Decoder {
     out.source = reader_.source();
     out.vertex_count = header.vertices;
     out.face_count = header.faces;
-    out.bounding_box = header.box;
+    if (header.floating) out.position_type = ScalarType::float32;  // decoded positions are floats
+    else out.bounding_box = header.box;
     out.comments = header.comments;
     sink_.begin(out);
     Block block;
@@ -62,7 +61,9 @@ class Decoder {
     if (header.vertices && *header.vertices != vertices_) mismatch("the header's vertex count", *header.vertices, vertices_);
     if (header.faces && *header.faces != faces_) mismatch("the header's face count", *header.faces, faces_);
     sink_.end();
-    return {vertices_, faces_, header.bits, header.box};
+    StreamDecodeResult result{vertices_, faces_, header.bits, header.floating, std::nullopt};
+    if (!header.floating) result.bounding_box = header.box;
+    return result;
   }
 
  private:
@@ -80,7 +81,7 @@ class Decoder {
     switch (op) {
       case kLone: {
         const Grid g = decode_position(models_.last_position, Rule::none);
-        sink_.vertex(dequantize(g));
+        sink_.vertex(positions_.value(g));
         const std::uint64_t index = vertices_++;
         if (models_.lone_final.decode(*decoder_)) sink_.finalize(static_cast<StreamIndex>(index));
         return;
@@ -97,11 +98,6 @@ class Decoder {
     }
   }
 
-  std::array<double, 3> dequantize(const Grid& g) const {
-    return {grid_.dequantize(static_cast<std::uint32_t>(g[0]), 0), grid_.dequantize(static_cast<std::uint32_t>(g[1]), 1),
-            grid_.dequantize(static_cast<std::uint32_t>(g[2]), 2)};
-  }
-
   Grid decode_position(const Grid& prediction, Rule rule) {
     // Three corrector symbols of 32-symbol models, each keeping at least 1/65536 of the range,
     // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
@@ -109,7 +105,8 @@ class Decoder {
     if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
     const std::array<std::int64_t, 3> d = models_.correctors.decode(*decoder_, rule, Models::kOnePrediction);
     Grid g;
-    if (!apply_corrector(prediction, d, top_, g)) damaged("a position off the grid");
+    if (!positions_.apply(prediction, d, g)) damaged("a position off the grid");
+    positions_.learn(g);
     models_.last_position = g;
     return g;
   }
@@ -124,7 +121,7 @@ class Decoder {
   std::uint32_t decode_new(const Grid& prediction, Rule rule) {
     const Grid g = decode_position(prediction, rule);
     if (vertices_ >= 0xFFFFFFFFull) damaged("more vertices than a stream can number");
-    sink_.vertex(dequantize(g));
+    sink_.vertex(positions_.value(g));
     return boundary_.add_vertex(g, vertices_++);
   }
 
@@ -176,8 +173,8 @@ class Decoder {
       named_[1] = boundary_.edge(he).from;
       if (op == kAdd) {
         const Grid across = boundary_.edge(he).across;
-        const Grid prediction = n == 3 ? parallelogram(position(0), position(1), across, top_)
-                                       : parallelogram(position(1), position(1), across, top_);
+        const Grid prediction = n == 3 ? positions_.parallelogram(position(0), position(1), across)
+                                       : positions_.parallelogram(position(1), position(1), across);
         named_[2] = decode_new(prediction, Rule::across);
       } else if (op == kJoin) {
         named_[2] = decode_old(kJoin, 2);
@@ -189,7 +186,7 @@ class Decoder {
     for (std::size_t j = first; j < n; ++j) {
       const std::uint32_t next = models_.next_model(op, j + 1 == n).decode(*decoder_);
       if (next == kNew)
-        named_[j] = decode_new(parallelogram(position(j - 1), position(j - 3), position(j - 2), top_), Rule::within);
+        named_[j] = decode_new(positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)), Rule::within);
       else if (next == kAlong)
         named_[j] = boundary_.edge(choose(boundary_.vertex(named_[j - 1]).incoming)).from;
       else
@@ -214,8 +211,7 @@ class Decoder {
 
   BlockReader& reader_;
   StreamSink& sink_;
-  Quantization grid_;
-  Tops top_{};
+  Positions positions_;
   Models models_;
   Boundary boundary_;
   RangeDecoder* decoder_ = nullptr;

@@ -13,6 +13,7 @@
 #include "core/stream/index_map.h"
 #include "core/streamcode/container.h"
 #include "core/streamcode/models.h"
+#include "core/streamcode/positions.h"
 #include "core/streamcode/streamcode.h"
 
 namespace ps {
@@ -58,8 +59,9 @@ struct InputVertex {
 class Encoder final : public StreamEncoder {
  public:
   Encoder(std::unique_ptr<Output> output, const StreamCodeOptions& options) : output_(std::move(output)), options_(options) {
-    if (options.bits < Quantization::kMinBits || options.bits > Quantization::kMaxBits)
-      throw Error("streaming coder: quantization bits must be 8..24, not " + std::to_string(options.bits));
+    if ((options.bits < Quantization::kMinBits && options.bits != 0) || options.bits > Quantization::kMaxBits)
+      throw Error("streaming coder: quantization bits must be 8..24 (or 0: lossless float32), not " +
+                  std::to_string(options.bits));
     if (options.faces_per_block == 0 || options.faces_per_block > kMaxBlockOps)
       throw Error("streaming coder: faces per block must be 1.." + std::to_string(kMaxBlockOps));
   }
@@ -68,23 +70,18 @@ class Encoder final : public StreamEncoder {
 
   void begin(const StreamHeader& header) override {
     source_ = header.source;
-    if (!header.bounding_box)
-      throw Error(source_, Location::none(),
-                  "the streaming coder needs the stream header's bounding box (the bounding-box-less float coding is "
-                  "not implemented)");
-    grid_.bits = options_.bits;
-    grid_.convention = QuantizationConvention::polystream;
-    grid_.min = header.bounding_box->min;
-    grid_.max = header.bounding_box->max;
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(grid_.min[k]) || !std::isfinite(grid_.max[k]) || grid_.min[k] > grid_.max[k])
-        throw Error(source_, Location::none(), "the stream header's bounding box must be finite with min <= max");
-      top_[k] = static_cast<std::int32_t>(grid_.top(k));
-    }
-    step_ = grid_.step();
     FileHeader file;
     file.bits = options_.bits;
-    file.box = *header.bounding_box;
+    file.floating = !header.bounding_box || options_.floating || options_.bits == 0;
+    if (file.floating) {
+      positions_ = Positions::floating(options_.bits);
+    } else {
+      file.box = *header.bounding_box;
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(file.box.min[k]) || !std::isfinite(file.box.max[k]) || file.box.min[k] > file.box.max[k])
+          throw Error(source_, Location::none(), "the stream header's bounding box must be finite with min <= max");
+      positions_ = Positions::quantized(file.box, options_.bits);
+    }
     file.vertices = header.vertex_count;
     file.faces = header.face_count;
     file.faces_per_block = options_.faces_per_block;
@@ -98,13 +95,7 @@ class Encoder final : public StreamEncoder {
     close_face();
     const std::uint64_t index = vertices_read_++;
     if (index >= stream_detail::IndexMap<InputVertex>::kEmpty) fail("more vertices than the coder can number");
-    Grid g;
-    for (int k = 0; k < 3; ++k) {
-      const double t = std::floor((position[k] - grid_.min[k]) / step_ + 0.5);
-      if (!(t >= 0 && t <= top_[k]))
-        fail("vertex " + std::to_string(index) + " lies outside the header's bounding box (or is not finite)");
-      g[k] = static_cast<std::int32_t>(t);
-    }
+    if (const char* why = positions_.refuse(position)) fail("vertex " + std::to_string(index) + " " + why);
     std::uint32_t entry;
     if (free_pending_.empty()) {
       entry = static_cast<std::uint32_t>(pending_.size());
@@ -113,7 +104,7 @@ class Encoder final : public StreamEncoder {
       entry = free_pending_.back();
       free_pending_.pop_back();
     }
-    pending_[entry] = {g, static_cast<StreamIndex>(index)};
+    pending_[entry] = {position, static_cast<StreamIndex>(index)};
     inputs_.insert(static_cast<StreamIndex>(index), InputVertex{kNone, entry});
     ++element_;
   }
@@ -207,11 +198,15 @@ class Encoder final : public StreamEncoder {
     ops_in_block_ = 0;
   }
 
-  void code_position(const Grid& g, const Grid& prediction, Rule rule) {
+  // The input position at the current state (the float mode's step moves), coded.
+  Grid code_position(const std::array<double, 3>& position, const Grid& prediction, Rule rule) {
     const double before = encoder_.bits_spent();
-    models_.correctors.encode(encoder_, rule, Models::kOnePrediction, corrector(g, prediction, top_));
+    const Grid g = positions_.represent(position);
+    models_.correctors.encode(encoder_, rule, Models::kOnePrediction, positions_.corrector(g, prediction));
+    positions_.learn(g);
     models_.last_position = g;
     geometry_bits_ += encoder_.bits_spent() - before;
+    return g;
   }
 
   void code_lone(std::uint32_t entry, bool finalized) {
@@ -227,8 +222,7 @@ class Encoder final : public StreamEncoder {
   // A new corner: its position, then it joins the active set.
   std::uint32_t code_new(StreamIndex input, const Grid& prediction, Rule rule) {
     InputVertex* v = inputs_.find(input);
-    const Grid g = pending_[v->pending].position;
-    code_position(g, prediction, rule);
+    const Grid g = code_position(pending_[v->pending].position, prediction, rule);
     free_pending_.push_back(v->pending);
     v->pending = kNone;
     v->slot = boundary_.add_vertex(g, stats_.vertices++);
@@ -347,8 +341,8 @@ class Encoder final : public StreamEncoder {
       named_[1] = s1;
       if (op == kAdd) {
         const Grid& across = boundary_.edge(he).across;
-        const Grid prediction = n == 3 ? parallelogram(position(0), position(1), across, top_)
-                                       : parallelogram(position(1), position(1), across, top_);
+        const Grid prediction = n == 3 ? positions_.parallelogram(position(0), position(1), across)
+                                       : positions_.parallelogram(position(1), position(1), across);
         named_[2] = code_new(rotated_[2], prediction, Rule::across);
         ++stats_.add;
       } else if (op == kJoin) {
@@ -366,7 +360,7 @@ class Encoder final : public StreamEncoder {
       SymbolModel& model = models_.next_model(op, j + 1 == n);
       if (!active_now(rotated_[j])) {
         model.encode(encoder_, kNew);
-        named_[j] = code_new(rotated_[j], parallelogram(position(j - 1), position(j - 3), position(j - 2), top_), Rule::within);
+        named_[j] = code_new(rotated_[j], positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)), Rule::within);
         continue;
       }
       named_[j] = slot_of(rotated_[j]);
@@ -414,13 +408,11 @@ class Encoder final : public StreamEncoder {
   StreamCodeOptions options_;
   StreamCodeStats stats_;
   std::string source_;
-  Quantization grid_;
-  Tops top_{};
-  double step_ = 1;
+  Positions positions_ = Positions::floating(0);
   std::uint64_t vertices_read_ = 0, element_ = 0;
 
   struct Pending {
-    Grid position{};
+    std::array<double, 3> position{};  // the input's, represented when coded
     StreamIndex input = 0;
   };
   std::vector<Pending> pending_;

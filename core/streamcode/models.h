@@ -77,41 +77,4 @@ void encode_active_index(RangeEncoder& encoder, SymbolModel& widths, std::uint32
 // kNone when the decoded width cannot occur for `count` (damaged input).
 std::uint32_t decode_active_index(RangeDecoder& decoder, SymbolModel& widths, std::uint32_t count);
 
-// The grid's largest value per axis.
-using Tops = std::array<std::int32_t, 3>;
-
-inline Grid clamp_to(const std::array<std::int64_t, 3>& p, const Tops& top) {
-  Grid g;
-  for (int k = 0; k < 3; ++k) g[k] = static_cast<std::int32_t>(p[k] < 0 ? 0 : p[k] > top[k] ? top[k] : p[k]);
-  return g;
-}
-// a + b - c, clamped.
-inline Grid parallelogram(const Grid& a, const Grid& b, const Grid& c, const Tops& top) {
-  return clamp_to({std::int64_t(a[0]) + b[0] - c[0], std::int64_t(a[1]) + b[1] - c[1], std::int64_t(a[2]) + b[2] - c[2]},
-                  top);
-}
-// actual - prediction, wrapped into [-(top + 1) / 2, ...] modulo top + 1 per axis.
-inline std::array<std::int64_t, 3> corrector(const Grid& actual, const Grid& prediction, const Tops& top) {
-  std::array<std::int64_t, 3> d;
-  for (int k = 0; k < 3; ++k) {
-    const std::int64_t range = std::int64_t(top[k]) + 1, low = -(range / 2);
-    d[k] = std::int64_t(actual[k]) - prediction[k];
-    if (d[k] < low) d[k] += range;
-    else if (d[k] > low + range - 1) d[k] -= range;
-  }
-  return d;
-}
-// prediction + d, unwrapped; false when the result leaves the grid (damaged input).
-inline bool apply_corrector(const Grid& prediction, const std::array<std::int64_t, 3>& d, const Tops& top, Grid& out) {
-  for (int k = 0; k < 3; ++k) {
-    const std::int64_t range = std::int64_t(top[k]) + 1;
-    std::int64_t x = std::int64_t(prediction[k]) + d[k];
-    if (x < 0) x += range;
-    else if (x > top[k]) x -= range;
-    if (x < 0 || x > top[k]) return false;
-    out[k] = static_cast<std::int32_t>(x);
-  }
-  return true;
-}
-
 }  // namespace ps::streamcode

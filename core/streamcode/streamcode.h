@@ -69,6 +69,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -78,7 +79,11 @@
 namespace ps {
 
 struct StreamCodeOptions {
-  unsigned bits = 16;                  // 8..24
+  // Quantization bits 8..24: over the header's bounding box (mode 1), or, without a box (or
+  // with `floating`), k bits relative to the running box (mode 2, the bounding-box-less float
+  // coding; its guarantee is in core/streamcode/positions.h). 0: lossless float32 (mode 2).
+  unsigned bits = 16;
+  bool floating = false;               // mode 2 even when the header has a box
   std::uint32_t faces_per_block = 8192;  // ops per block (1..2^20)
 };
 
@@ -107,8 +112,9 @@ std::unique_ptr<StreamEncoder> open_stream_encoder(std::vector<std::uint8_t>& bu
 
 struct StreamDecodeResult {
   std::uint64_t vertices = 0, faces = 0;
-  unsigned bits = 0;
-  BoundingBox bounding_box;
+  unsigned bits = 0;                         // 0: lossless float32
+  bool floating = false;                     // mode 2 (float32 positions, no header box)
+  std::optional<BoundingBox> bounding_box;   // mode 1's grid box
 };
 
 // Whether `bytes` start like a streaming-coded file (the magic).

@@ -71,5 +71,45 @@ TEST(StreamCodeGolden, TorusDecodesFaceByFace) {
   test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
 }
 
+// Mode 2 (no header box): the hand stream at 12 bits relative to the running box, and the torus
+// lossless (float32 bit-exact).
+TEST(StreamCodeGolden, BoxlessFloatModeDecodesToTheSameEvents) {
+  StreamHeader header;
+  header.source = "hand.sma";
+  std::vector<std::uint8_t> encoded;
+  {
+    StreamCodeOptions options;
+    options.bits = 12;
+    const auto encoder = open_stream_encoder(encoded, options);
+    test::replay(kHandStream, *encoder, header);
+  }
+  check_golden("golden_hand_float.pss", encoded);
+  test::RecordingSink decoded;
+  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand_float.pss"),
+                     "golden_hand_float.pss", decoded);
+  // The first vertices are exact (the running box is still empty or small); the later ones on
+  // steps of 2^(floor(log2 300) + 1 - 12) = 1/8 at most, here exact too (integers).
+  EXPECT_EQ(decoded.events,
+            (std::vector<std::string>{"begin", "v 0 0 0", "v 100 0 0", "v 0 100 0", "f 0 1 2", "v 100 100 0", "f 2 1 3",
+                                      "x 1", "v 50 50 9", "x 4", "v 100 200 5", "v 0 200 5", "f 2 3 5 6", "x 2",
+                                      "v 200 0 0", "v 300 50 2", "v 200 100 1", "f 3 0 7 8 9", "x 3", "x 0", "x 7",
+                                      "x 8", "x 9", "v 7 7 7", "end"}))
+      << ::testing::PrintToString(decoded.events);
+}
+
+TEST(StreamCodeGolden, LosslessTorusDecodesBitExact) {
+  IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
+  for (auto& p : mesh.positions)
+    for (double& x : p) x = static_cast<float>(x * 3.7 - 1000.25);
+  StreamCodeOptions options;
+  options.bits = 0;
+  options.faces_per_block = 20;
+  const std::vector<std::uint8_t> encoded = test::encode_indexed(mesh, options);
+  check_golden("golden_torus_lossless.pss", encoded);
+  const test::DecodedStream decoded =
+      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus_lossless.pss"));
+  test::expect_same_stream(mesh, decoded, 0);
+}
+
 }  // namespace
 }  // namespace ps

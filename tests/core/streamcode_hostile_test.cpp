@@ -13,11 +13,13 @@
 namespace ps {
 namespace {
 
-// A small file of several blocks.
-std::vector<std::uint8_t> small_file() {
+// A small file of several blocks: quantized (mode 1), or float (mode 2) at 12 bits or lossless.
+std::vector<std::uint8_t> small_file(bool floating = false, unsigned bits = 16) {
   const IndexedMesh mesh = test::generated_mesh(Shape::holes, 120);
   StreamCodeOptions options;
   options.faces_per_block = 16;
+  options.floating = floating;
+  options.bits = bits;
   return test::encode_indexed(mesh, options);
 }
 
@@ -43,8 +45,15 @@ std::vector<std::uint64_t> block_ends(const std::vector<std::uint8_t>& bytes) {
   return ends;
 }
 
-TEST(StreamCodeHostile, TruncationAtEveryByteDeliversEveryCompleteBlock) {
-  const std::vector<std::uint8_t> bytes = small_file();
+class StreamCodeHostileModes : public ::testing::TestWithParam<int> {
+ protected:
+  std::vector<std::uint8_t> file() const {
+    return GetParam() == 0 ? small_file() : GetParam() == 1 ? small_file(true, 12) : small_file(true, 0);
+  }
+};
+
+TEST_P(StreamCodeHostileModes, TruncationAtEveryByteDeliversEveryCompleteBlock) {
+  const std::vector<std::uint8_t> bytes = file();
   test::RecordingSink full;
   decode_stream_code(bytes, "full.pss", full);
   const std::vector<std::uint64_t> ends = block_ends(bytes);
@@ -73,8 +82,8 @@ TEST(StreamCodeHostile, TruncationAtEveryByteDeliversEveryCompleteBlock) {
   }
 }
 
-TEST(StreamCodeHostile, EveryFlippedByteIsCaughtAtItsBlock) {
-  const std::vector<std::uint8_t> bytes = small_file();
+TEST_P(StreamCodeHostileModes, EveryFlippedByteIsCaughtAtItsBlock) {
+  const std::vector<std::uint8_t> bytes = file();
   test::RecordingSink full;
   decode_stream_code(bytes, "full.pss", full);
   const std::vector<std::uint64_t> ends = block_ends(bytes);
@@ -98,6 +107,10 @@ TEST(StreamCodeHostile, EveryFlippedByteIsCaughtAtItsBlock) {
   }
 }
 
+INSTANTIATE_TEST_SUITE_P(Modes, StreamCodeHostileModes, ::testing::Values(0, 1, 2), [](const auto& mode) {
+  return std::string(mode.param == 0 ? "quantized" : mode.param == 1 ? "float12" : "lossless");
+});
+
 TEST(StreamCodeHostile, MessagesNameWhatIsWrong) {
   const std::vector<std::uint8_t> bytes = small_file();
   std::vector<std::uint8_t> copy = bytes;
@@ -106,6 +119,12 @@ TEST(StreamCodeHostile, MessagesNameWhatIsWrong) {
   copy = bytes;
   copy[4] = 9;
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 4: unsupported streaming-coder version 9 (this build reads version 2)");
+  copy = bytes;
+  copy[6] = 3;
+  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 6: unknown position mode 3 (expected 1, quantized, or 2, float)");
+  copy = small_file(true, 12);
+  copy[7] = 5;
+  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 7: float precision bits must be 0 (lossless) or 8..24, not 5");
   copy = bytes;
   copy.push_back(0);
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte " + std::to_string(bytes.size()) + ": 1 bytes after the end marker");
@@ -120,8 +139,8 @@ TEST(StreamCodeHostile, MessagesNameWhatIsWrong) {
 
 // Coded bytes that pass the CRC but were not written by the encoder: decoding must end in a
 // ps::Error or a valid stream, never a crash.
-TEST(StreamCodeHostile, RandomBlocksWithValidChecksumsNeverCrash) {
-  const std::vector<std::uint8_t> bytes = small_file();
+TEST_P(StreamCodeHostileModes, RandomBlocksWithValidChecksumsNeverCrash) {
+  const std::vector<std::uint8_t> bytes = file();
   const std::uint64_t header_end = block_ends(bytes)[0];
   std::mt19937_64 random(7);
   std::size_t errors = 0;

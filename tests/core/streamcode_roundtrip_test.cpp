@@ -165,12 +165,12 @@ TEST(StreamCode, InputItCannotCodeIsAClearError) {
   StreamHeader header;
   header.source = "in.sma";
   std::vector<std::uint8_t> bytes;
+  header.bounding_box = BoundingBox{{0, 0, 0}, {1, -1, 1}};
   EXPECT_EQ(test::error_of([&] {
               const auto encoder = open_stream_encoder(bytes);
               encoder->begin(header);
             }),
-            "in.sma: the streaming coder needs the stream header's bounding box (the bounding-box-less float coding "
-            "is not implemented)");
+            "in.sma: the stream header's bounding box must be finite with min <= max");
   header.bounding_box = box;
   EXPECT_EQ(test::error_of([&] {
               const auto encoder = open_stream_encoder(bytes);
@@ -191,7 +191,7 @@ TEST(StreamCode, InputItCannotCodeIsAClearError) {
   StreamCodeOptions bad;
   bad.bits = 7;
   EXPECT_EQ(test::error_of([&] { open_stream_encoder(bytes, bad); }),
-            "streaming coder: quantization bits must be 8..24, not 7");
+            "streaming coder: quantization bits must be 8..24 (or 0: lossless float32), not 7");
 }
 
 TEST(StreamCode, BitsPerVertexOnATriangleGridAreSmall) {
