@@ -45,10 +45,10 @@ QuantizationConvention convention_named(const std::string& name) {
 
 int encode(const EncodeOptions& options) {
   if (options.coder == "stream") {
-    if (options.lossless || options.keep_order || options.convention != "polystream")
-      throw Error("the streaming coder keeps the face order, quantizes with the polystream convention and has no "
-                  "--lossless mode");
-    return encode_streaming({options.input, options.output, options.bits, options.json});
+    if (options.keep_order || options.convention != "polystream")
+      throw Error("the streaming coder keeps the face order and quantizes with the polystream convention");
+    // --lossless: the bounding-box-less float coding at 0 bits (float32 bit-exact).
+    return encode_streaming({options.input, options.output, options.lossless ? 0u : options.bits, options.json});
   }
   const SourceMesh source = load_any_mesh(options.input);
   print_warnings(source.warnings);

@@ -73,7 +73,7 @@ int encode_streaming(const StreamEncodeRequest& request) {
       read_stream(request.input, probe);
     } catch (const HeaderProbe::Done&) {
     }
-    if (probe.has_box) {
+    if (probe.has_box || request.bits == 0) {  // lossless float coding needs no box
       read_stream(request.input, *encoder);
     } else {
       BoundsSink bounds;

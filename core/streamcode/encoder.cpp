@@ -178,8 +178,17 @@ class Encoder final : public StreamEncoder {
     throw Error(source_, Location::element(element_), "streaming coder: " + message);
   }
 
+  // The bits since the last charge go to `field` (only with the breakdown on: a log2 each).
+  void charge(double StreamCodeBits::* field) {
+    if (!options_.breakdown) return;
+    const double now = encoder_.bits_spent();
+    stats_.bits.*field += now - mark_;
+    mark_ = now;
+  }
+
   void begin_op(Op op) {
     models_.op_model().encode(encoder_, op);
+    charge(&StreamCodeBits::op);
     models_.push_op(op);
   }
   void end_op() {
@@ -195,6 +204,7 @@ class Encoder final : public StreamEncoder {
     ++stats_.blocks;
     output_->write(block);
     encoder_ = RangeEncoder();
+    mark_ = encoder_.bits_spent();
     ops_in_block_ = 0;
   }
 
@@ -203,6 +213,8 @@ class Encoder final : public StreamEncoder {
     const double before = encoder_.bits_spent();
     const Grid g = positions_.represent(position);
     models_.correctors.encode(encoder_, rule, Models::kOnePrediction, positions_.corrector(g, prediction));
+    charge(rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
+           : rule == Rule::across ? &StreamCodeBits::across : &StreamCodeBits::within);
     positions_.learn(g);
     models_.last_position = g;
     geometry_bits_ += encoder_.bits_spent() - before;
@@ -213,6 +225,7 @@ class Encoder final : public StreamEncoder {
     begin_op(kLone);
     code_position(pending_[entry].position, models_.last_position, Rule::none);
     models_.lone_final.encode(encoder_, finalized);
+    charge(&StreamCodeBits::final);
     free_pending_.push_back(entry);
     ++stats_.vertices;
     ++stats_.lone;
@@ -236,9 +249,11 @@ class Encoder final : public StreamEncoder {
     SymbolModel& model = models_.cache_model(op, corner);
     if (s >= 0) {
       model.encode(encoder_, static_cast<std::uint32_t>(s));
+      charge(&StreamCodeBits::cache);
       ++stats_.cache_hits;
     } else {
       model.encode(encoder_, kCacheMiss);
+      charge(&StreamCodeBits::cache);
       encode_active(slot);
       ++stats_.index_codes;
     }
@@ -246,12 +261,14 @@ class Encoder final : public StreamEncoder {
 
   void encode_active(std::uint32_t slot) {
     encode_active_index(encoder_, models_.index_model(), boundary_.active_index(slot), boundary_.active_count());
+    charge(&StreamCodeBits::index);
   }
 
   void choose(const std::vector<std::uint32_t>& list, std::uint32_t id) {
     if (list.size() < 2) return;
     const auto at = static_cast<std::uint32_t>(std::find(list.begin(), list.end(), id) - list.begin());
     encoder_.encode_uniform(at, static_cast<std::uint32_t>(list.size() - 1));
+    charge(&StreamCodeBits::candidates);
   }
 
   bool active_now(StreamIndex input) const { return inputs_.find(input)->slot != kNone; }
@@ -295,6 +312,7 @@ class Encoder final : public StreamEncoder {
     const Op previous = models_.previous_op;
     begin_op(op);
     models_.degree_model().encode(encoder_, static_cast<std::uint32_t>(n - 3));
+    charge(&StreamCodeBits::degree);
     models_.previous_degree = degree_class(static_cast<std::uint32_t>(n));
     rotated_.resize(n);
     for (std::size_t j = 0; j < n; ++j) rotated_[j] = input[(r + j) % n];
@@ -306,6 +324,7 @@ class Encoder final : public StreamEncoder {
       for (std::size_t j = 0; j < n; ++j) {
         const bool old = active_now(rotated_[j]);
         models_.old_flag[corner_class(j)][previous_flag].encode(encoder_, old);
+        charge(&StreamCodeBits::old_flag);
         previous_flag = old ? 1 : 0;
         if (old) {
           named_[j] = slot_of(rotated_[j]);
@@ -325,6 +344,7 @@ class Encoder final : public StreamEncoder {
                                    : cached1 >= 0 ? static_cast<std::uint32_t>(kCacheSlots + cached1)
                                                   : kEdgeMiss;
       models_.edge_model(previous).encode(encoder_, symbol);
+      charge(&StreamCodeBits::edge);
       models_.previous_edge = edge_class(symbol);
       if (symbol < kCacheSlots) {
         choose(boundary_.vertex(s0).incoming, he);
@@ -360,6 +380,7 @@ class Encoder final : public StreamEncoder {
       SymbolModel& model = models_.next_model(op, j + 1 == n);
       if (!active_now(rotated_[j])) {
         model.encode(encoder_, kNew);
+        charge(&StreamCodeBits::next);
         named_[j] = code_new(rotated_[j], positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)), Rule::within);
         continue;
       }
@@ -367,9 +388,11 @@ class Encoder final : public StreamEncoder {
       const std::uint32_t along = boundary_.find_edge(named_[j], named_[j - 1]);
       if (along != kNone) {
         model.encode(encoder_, kAlong);
+        charge(&StreamCodeBits::next);
         choose(boundary_.vertex(named_[j - 1]).incoming, along);
       } else {
         model.encode(encoder_, kOld);
+        charge(&StreamCodeBits::next);
         locate_old(op, j, named_[j]);
       }
     }
@@ -396,6 +419,7 @@ class Encoder final : public StreamEncoder {
       const std::uint32_t slot = awaiting_[i];
       const bool final = awaiting_final_[i] != 0;
       models_.final_model(boundary_.vertex(slot), boundary_.open_edges(slot)).encode(encoder_, final);
+      charge(&StreamCodeBits::final);
       if (final) {
         boundary_.finalize(slot);
         inputs_.erase(awaiting_input_[i]);
@@ -424,7 +448,7 @@ class Encoder final : public StreamEncoder {
   Models models_;
   RangeEncoder encoder_;
   std::uint32_t ops_in_block_ = 0;
-  double geometry_bits_ = 0;
+  double geometry_bits_ = 0, mark_ = 0;
   std::uint64_t coded_bytes_ = 0;
 
   std::vector<std::uint32_t> known_, named_;

@@ -15,7 +15,10 @@
 //     per-corner flag; a later finalization is an explicit operation at that point of the
 //     face sequence. So the output is compact pre-order when the input is.
 //   - Positions on a grid of 2^B - 1 steps over the header bounding box's longest side
-//     (core/geometry's Quantization, Polystream convention): within half a step.
+//     (core/geometry's Quantization, Polystream convention): within half a step. Without a
+//     header box (or with StreamCodeOptions::floating): float32 within 2^(floor(log2 L) - k) of
+//     the input, L the decoded box's longest side (core/streamcode/positions.h), or bit-exact
+//     float32 at 0 bits.
 //   - Header comments, and the vertex and face counts when the input header declares them.
 // Input must be pre-order (each vertex before the first face using it): post-order is an error.
 // Faces have 3 to 65536 corners. Non-manifold, non-oriented and degenerate faces (a vertex
@@ -52,8 +55,9 @@
 // ---------------------------------------------------------------------------------------
 // FILE FORMAT (".pss" by convention; little-endian; version 2: version 1 files, whose active
 // indices shared one width model, are not read any more; nothing was released with them)
-//   header   "PSSC", u16 version = 2, u8 mode = 1 (quantized), u8 bits (8..24),
-//            6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
+//   header   "PSSC", u16 version = 2, u8 mode = 1 (quantized) or 2 (bounding-box-less float,
+//            core/streamcode/positions.h), u8 bits (8..24; mode 2 also 0 = lossless float32),
+//            mode 1 only: 6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
 //            (UINT64_MAX = unknown), u32 faces per block (1..2^20), u32 comment count C,
 //            C x (u32 length L, L bytes), u32 CRC-32 of all header bytes before it.
 //   blocks   u32 op count K (1..2^20), u32 byte length L, L bytes of one range-coded stream
@@ -84,7 +88,19 @@ struct StreamCodeOptions {
   // coding; its guarantee is in core/streamcode/positions.h). 0: lossless float32 (mode 2).
   unsigned bits = 16;
   bool floating = false;               // mode 2 even when the header has a box
+  bool breakdown = false;              // fill StreamCodeStats::bits (costs encoding time)
   std::uint32_t faces_per_block = 8192;  // ops per block (1..2^20)
+};
+
+// Where the coded bits went (with StreamCodeOptions::breakdown; the range coder's exact costs).
+struct StreamCodeBits {
+  double op = 0, degree = 0, old_flag = 0;  // op symbols, n - 3, START's old/new bits
+  double edge = 0;                          // the matched half-edge's cache symbol
+  double cache = 0, index = 0;              // an old vertex: cache slot or miss; active indices
+  double candidates = 0;                    // which of several half-edges at a vertex
+  double next = 0;                          // polygon corners after c2: along / new / old
+  double final = 0;                         // finalization flags
+  double none = 0, delta = 0, across = 0, within = 0;  // positions, by prediction
 };
 
 // What an encoder coded, with the range coder's exact costs.
@@ -95,6 +111,7 @@ struct StreamCodeStats {
   std::uint64_t blocks = 0, bytes = 0;            // bytes: the whole file
   std::uint64_t width = 0;                        // most active vertices at once
   double connectivity_bits = 0, geometry_bits = 0;
+  StreamCodeBits bits;  // with StreamCodeOptions::breakdown
 };
 
 class StreamEncoder : public StreamSink {
@@ -103,8 +120,9 @@ class StreamEncoder : public StreamSink {
   virtual const StreamCodeStats& stats() const = 0;
 };
 
-// An encoder writing `path` atomically (the file appears at end()). The header passed to
-// begin() must have a bounding box containing every position (ps::Error otherwise).
+// An encoder writing `path` atomically (the file appears at end()). A bounding box in the
+// header passed to begin() must contain every position (ps::Error otherwise); without one the
+// positions are coded in mode 2.
 std::unique_ptr<StreamEncoder> open_stream_encoder(const std::string& path, const StreamCodeOptions& options = {});
 // An encoder appending to `buffer` (complete after end(); `buffer` must outlive it).
 std::unique_ptr<StreamEncoder> open_stream_encoder(std::vector<std::uint8_t>& buffer,

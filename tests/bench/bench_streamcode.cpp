@@ -36,9 +36,29 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void row(const std::string& name, const std::string& order, const ps::IndexedMesh& mesh, unsigned bits, int runs) {
+// Where the bits went, in bits per vertex (one more encoding, with the breakdown on).
+std::vector<std::string> breakdowns;
+void breakdown(const std::string& name, const std::string& order, const ps::IndexedMesh& mesh, ps::StreamCodeOptions options) {
+  options.breakdown = true;
+  std::vector<std::uint8_t> bytes;
+  const auto encoder = ps::open_stream_encoder(bytes, options);
+  ps::stream_indexed_mesh(mesh, *encoder);
+  const ps::StreamCodeStats& stats = encoder->stats();
+  const ps::StreamCodeBits& b = stats.bits;
+  const double v = double(stats.vertices);
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "| %s | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |",
+                name.c_str(), order.c_str(), b.op / v, b.degree / v, b.old_flag / v, b.edge / v, b.cache / v, b.index / v,
+                b.candidates / v, b.next / v, b.final / v, b.none / v, b.delta / v, b.across / v, b.within / v);
+  breakdowns.push_back(line);
+}
+
+void row(const std::string& name, const std::string& order, const ps::IndexedMesh& mesh, unsigned bits, int runs,
+         bool floating = false) {
   ps::StreamCodeOptions options;
   options.bits = bits;
+  options.floating = floating;
   std::vector<std::uint8_t> bytes;
   ps::StreamCodeStats stats;
   double encode = 1e30, decode = 1e30;
@@ -62,6 +82,7 @@ void row(const std::string& name, const std::string& order, const ps::IndexedMes
               8.0 * double(bytes.size()) / v, stats.connectivity_bits / v, stats.geometry_bits / v, f / encode / 1e6,
               f / decode / 1e6, static_cast<unsigned long long>(stats.width));
   std::fflush(stdout);
+  breakdown(name, order, mesh, options);
 }
 
 }  // namespace
@@ -87,6 +108,11 @@ int main(int argc, char** argv) {
       const std::string name = file.substr(file.find_last_of('/') + 1);
       ps::IndexedMesh mesh = ps::load_mesh(file).mesh;
       row(name, "file", mesh, bits, runs);
+      // The bounding-box-less float coding at k and k + 1 bits (its step is 2^(floor(log2 L) + 1 - k),
+      // between 1 and 2 times L / 2^k, against L / (2^B - 1) here), and lossless float32.
+      row(name, "file, float k=" + std::to_string(bits), mesh, bits, runs, true);
+      row(name, "file, float k=" + std::to_string(bits + 1), mesh, bits + 1, runs, true);
+      row(name, "file, lossless float", mesh, 0, runs, true);
       for (const ps::ReorderMethod method : {ps::ReorderMethod::breadth_first, ps::ReorderMethod::hilbert}) {
         ps::ReorderOptions reorder;
         reorder.method = method;
@@ -109,6 +135,10 @@ int main(int argc, char** argv) {
                   mesh.vertex_count(), mesh.face_count(), coded.size(), 8.0 * double(coded.size()) / double(mesh.vertex_count()),
                   double(mesh.face_count()) / seconds / 1e6);
     }
+    std::printf("\nBits per vertex by category (positions by prediction rule):\n\n");
+    std::printf("| mesh | order | op | degree | old flag | edge | cache | index | candidates | next | final | none | delta | across | within |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& line : breakdowns) std::printf("%s\n", line.c_str());
   } catch (const ps::Error& error) {
     std::fprintf(stderr, "bench_streamcode: %s\n", error.what());
     return 1;

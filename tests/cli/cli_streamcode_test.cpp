@@ -77,8 +77,12 @@ TEST(CliStreamCode, ADamagedFileIsAnErrorWithItsByteOffsetAndNoOutput) {
   EXPECT_NE(cut.err.find(dir.path("cut.pss") + ": byte "), std::string::npos) << cut.err;
   EXPECT_NE(cut.err.find("truncated"), std::string::npos) << cut.err;
   EXPECT_TRUE(read_file(dir.path("back.sma")).empty());  // nothing half-written
+  // --lossless is the bounding-box-less float coding at 0 bits; --keep-order has no meaning here.
   const CommandResult lossless = run_polystream({"encode", mesh, dir.path("x.pss"), "--coder", "stream", "--lossless"});
-  EXPECT_EQ(lossless.exit_code, 1);
+  EXPECT_EQ(lossless.exit_code, 0) << lossless.err;
+  const CommandResult keep = run_polystream({"encode", mesh, dir.path("y.pss"), "--coder", "stream", "--keep-order"});
+  EXPECT_EQ(keep.exit_code, 1);
+  EXPECT_NE(keep.err.find("the streaming coder keeps the face order"), std::string::npos) << keep.err;
 }
 
 TEST(CliStreamCode, OtherCommandsReadStreamCodedFilesAsStreams) {
