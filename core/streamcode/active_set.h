@@ -14,6 +14,7 @@ namespace ps::streamcode {
 class ActiveSet {
  public:
   std::uint32_t size() const { return live_; }
+  std::uint32_t end_position() const { return static_cast<std::uint32_t>(order_.size()); }
   // Appends `value` (a vertex slot); returns its position (valid until the next compaction,
   // which reports moves through `moved`).
   template <typename Moved>

@@ -81,6 +81,14 @@ void Boundary::add_face(std::span<const std::uint32_t> corners) {
     new_edge(a, b, vertices_[corners[(i + n - 1) % n]].position);
   }
   for (std::size_t i = 0; i < n; ++i) ++vertices_[corners[i]].uses;
+  // Move to front (version 3): the face's corners become the newest entries of the active
+  // order, c0 the newest, so an index codes how long ago a vertex was last used.
+  for (std::size_t i = n; move_to_front && i-- > 0;) {
+    Vertex& v = vertices_[corners[i]];
+    if (v.active_at + 1 == active_.end_position()) continue;
+    active_.remove(v.active_at);
+    v.active_at = active_.add(corners[i], [this](std::uint32_t moved, std::uint32_t at) { vertices_[moved].active_at = at; });
+  }
   // Move to front, last corner first so that c0 ends in slot 0.
   for (std::size_t i = n; i-- > 0;) {
     const std::uint32_t v = corners[i];

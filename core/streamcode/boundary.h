@@ -40,7 +40,10 @@ class Boundary {
   const HalfEdge& edge(std::uint32_t id) const { return edges_[id]; }
 
   std::uint32_t active_count() const { return active_.size(); }
-  // Active index: the rank of the vertex in order of activation, and back.
+  // Version 3 (the default): add_face moves its corners to the newest end of the active order,
+  // so active indices rank vertices by their last use; version 2 kept the activation order.
+  bool move_to_front = true;
+  // Active index: the rank of the vertex in the active order (activation or last use), and back.
   std::uint32_t active_index(std::uint32_t slot) const { return active_.rank(vertices_[slot].active_at); }
   std::uint32_t active_vertex(std::uint32_t index) const { return active_.at_rank(index); }
   std::uint32_t peak_active() const { return peak_; }

@@ -81,9 +81,11 @@ BlockReader::BlockReader(std::span<const std::uint8_t> bytes, std::string name)
     cursor_.fail("not a streaming-coded mesh (expected the magic PSSC)");
   cursor_.skip(4, "the magic");
   const auto version = cursor_.read_le<std::uint16_t>("the version");
-  if (version != kVersion)
+  if (version < kOldestVersion || version > kVersion)
     throw Error(source(), Location::byte(4), "unsupported streaming-coder version " + std::to_string(version) +
-                                                      " (this build reads version " + std::to_string(kVersion) + ")");
+                                                      " (this build reads versions " + std::to_string(kOldestVersion) +
+                                                      " to " + std::to_string(kVersion) + ")");
+  header_.version = version;
   const std::uint64_t mode_at = cursor_.offset();
   const auto mode = cursor_.read_le<std::uint8_t>("the mode");
   if (mode != kQuantized && mode != kFloating)

@@ -15,10 +15,13 @@
 
 namespace ps::streamcode {
 
-inline constexpr std::uint16_t kVersion = 2;
+// Version 3 moves a face's corners to the newest end of the active order (boundary.h); version 2
+// files (activation order) still decode.
+inline constexpr std::uint16_t kVersion = 3, kOldestVersion = 2;
 inline constexpr std::uint32_t kMaxBlockOps = 1u << 20;
 
 struct FileHeader {
+  std::uint16_t version = kVersion;
   bool floating = false;  // mode 2, the bounding-box-less float coding (no box); else mode 1
   unsigned bits = 16;     // mode 1: 8..24; mode 2: 0 (lossless) or 8..24
   BoundingBox box;        // mode 1 only

@@ -27,7 +27,9 @@ class Decoder {
       : reader_(reader),
         sink_(sink),
         positions_(reader.header().floating ? Positions::floating(reader.header().bits)
-                                            : Positions::quantized(reader.header().box, reader.header().bits)) {}
+                                            : Positions::quantized(reader.header().box, reader.header().bits)) {
+    boundary_.move_to_front = reader.header().version >= 3;
+  }
 
   StreamDecodeResult run() {
     const FileHeader& header = reader_.header();

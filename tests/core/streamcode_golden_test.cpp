@@ -111,5 +111,18 @@ TEST(StreamCodeGolden, LosslessTorusDecodesBitExact) {
   test::expect_same_stream(mesh, decoded, 0);
 }
 
+// Format version 2 (activation-order indices, before move to front): the files written then
+// still decode to the same events.
+TEST(StreamCodeGolden, VersionTwoFilesStillDecode) {
+  test::RecordingSink v2, v3;
+  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand_v2.pss"), "v2.pss", v2);
+  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand.pss"), "v3.pss", v3);
+  EXPECT_EQ(v2.events, v3.events);
+  const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
+  const test::DecodedStream decoded =
+      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus_v2.pss"));
+  test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
+}
+
 }  // namespace
 }  // namespace ps
