@@ -21,24 +21,25 @@ class ActiveSet {
   std::uint32_t add(std::uint32_t value, Moved&& moved) {
     if (order_.size() == tree_.size()) rebuild(moved);
     const auto position = static_cast<std::uint32_t>(order_.size());
-    order_.push_back(value);
-    bump(position, +1);
+    order_.push_back(value);  // counted in the tree at the next query (flush)
     ++live_;
     return position;
   }
   void remove(std::uint32_t position) {
     order_[position] = kHole;
-    bump(position, -1);
+    if (position < counted_) bump(position, -1);  // an entry appended since the last query costs nothing
     --live_;
   }
   // The number of live entries before `position`.
   std::uint32_t rank(std::uint32_t position) const {
+    flush();
     std::int64_t sum = 0;
     for (std::size_t i = position; i > 0; i &= i - 1) sum += tree_[i - 1];
     return static_cast<std::uint32_t>(sum);
   }
   // The live entry of rank r (r < size()).
   std::uint32_t at_rank(std::uint32_t r) const {
+    flush();
     std::size_t position = 0;
     std::int64_t left = r;
     for (std::size_t step = top_bit(); step > 0; step >>= 1) {
@@ -57,7 +58,15 @@ class ActiveSet {
     while (bit * 2 <= tree_.size()) bit *= 2;
     return tree_.empty() ? 0 : bit;
   }
-  void bump(std::size_t position, std::int32_t delta) {
+  // Counts the entries appended since the last query. With move to front most entries are
+  // removed again (their vertex used once more) before any index is coded, so they never cost
+  // a tree update.
+  void flush() const {
+    for (std::size_t p = counted_; p < order_.size(); ++p)
+      if (order_[p] != kHole) bump(p, +1);
+    counted_ = order_.size();
+  }
+  void bump(std::size_t position, std::int32_t delta) const {
     for (std::size_t i = position + 1; i <= tree_.size(); i += i & (~i + 1)) tree_[i - 1] += delta;
   }
   // Drops the holes and sizes the tree for at least twice the live entries.
@@ -73,12 +82,20 @@ class ActiveSet {
     order_.swap(kept);
     std::size_t capacity = 64;
     while (capacity < 2 * order_.size() + 2) capacity *= 2;
+    // The tree of one count per live entry, built in linear time (each node passes its sum
+    // to its parent).
     tree_.assign(capacity, 0);
-    for (std::size_t p = 0; p < order_.size(); ++p) bump(p, +1);
+    for (std::size_t p = 0; p < order_.size(); ++p) tree_[p] = 1;
+    counted_ = order_.size();
+    for (std::size_t i = 1; i <= capacity; ++i) {
+      const std::size_t parent = i + (i & (~i + 1));
+      if (parent <= capacity) tree_[parent - 1] += tree_[i - 1];
+    }
   }
 
   std::vector<std::uint32_t> order_;
-  std::vector<std::int32_t> tree_;
+  mutable std::vector<std::int32_t> tree_;
+  mutable std::size_t counted_ = 0;  // order_ entries before this one are in the tree
   std::uint32_t live_ = 0;
 };
 
