@@ -40,8 +40,9 @@
 //             Corners c3.. of polygons: ALONG / NEW / OLD per corner, in the same way.
 //   locate    an old vertex: one of 16 cache slots (the most recently used active vertices,
 //             newest first; SMC caches the previous triangle's three) or a miss and its index
-//             in the active set: the bit width of its distance from the newest end (adaptive,
-//             in the context of the op coding it),
+//             in the active order (version 3: order of last use, each face's corners moved to
+//             the newest end; version 2: order of activation): the bit width of its distance
+//             from the newest end (adaptive, in the context of the op coding it),
 //             then the bits below the leading one (uniform).
 //   final     per distinct corner after the face: finalized now?, in the context (min(open
 //             boundary half-edges at it, 3), min(use count, 14)).
@@ -53,10 +54,11 @@
 //             Correctors wrapped into each axis' range, coded by core/geometry's CorrectorCoder.
 //
 // ---------------------------------------------------------------------------------------
-// FILE FORMAT (".pss" by convention; little-endian; version 2: version 1 files, whose active
-// indices shared one width model, are not read any more; nothing was released with them)
-//   header   "PSSC", u16 version = 2, u8 mode = 1 (quantized) or 2 (bounding-box-less float,
-//            core/streamcode/positions.h), u8 bits (8..24; mode 2 also 0 = lossless float32),
+// FILE FORMAT (".pss" by convention; little-endian; version 3; version 2 files, whose active
+// order was the order of activation, still decode; version 1, whose active indices shared one
+// width model, is refused; nothing was released with either)
+//   header   "PSSC", u16 version = 3 (2 read too), u8 mode = 1 (quantized) or 2
+//            (bounding-box-less float, core/streamcode/positions.h), u8 bits (8..24; mode 2 also 0 = lossless float32),
 //            mode 1 only: 6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
 //            (UINT64_MAX = unknown), u32 faces per block (1..2^20), u32 comment count C,
 //            C x (u32 length L, L bytes), u32 CRC-32 of all header bytes before it.
