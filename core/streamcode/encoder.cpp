@@ -13,6 +13,7 @@
 #include "core/stream/index_map.h"
 #include "core/streamcode/container.h"
 #include "core/streamcode/models.h"
+#include "core/streamcode/positions.h"
 #include "core/streamcode/streamcode.h"
 
 namespace ps {
@@ -58,8 +59,9 @@ struct InputVertex {
 class Encoder final : public StreamEncoder {
  public:
   Encoder(std::unique_ptr<Output> output, const StreamCodeOptions& options) : output_(std::move(output)), options_(options) {
-    if (options.bits < Quantization::kMinBits || options.bits > Quantization::kMaxBits)
-      throw Error("streaming coder: quantization bits must be 8..24, not " + std::to_string(options.bits));
+    if ((options.bits < Quantization::kMinBits && options.bits != 0) || options.bits > Quantization::kMaxBits)
+      throw Error("streaming coder: quantization bits must be 8..24 (or 0: lossless float32), not " +
+                  std::to_string(options.bits));
     if (options.faces_per_block == 0 || options.faces_per_block > kMaxBlockOps)
       throw Error("streaming coder: faces per block must be 1.." + std::to_string(kMaxBlockOps));
   }
@@ -68,23 +70,18 @@ class Encoder final : public StreamEncoder {
 
   void begin(const StreamHeader& header) override {
     source_ = header.source;
-    if (!header.bounding_box)
-      throw Error(source_, Location::none(),
-                  "the streaming coder needs the stream header's bounding box (the bounding-box-less float coding is "
-                  "not implemented)");
-    grid_.bits = options_.bits;
-    grid_.convention = QuantizationConvention::polystream;
-    grid_.min = header.bounding_box->min;
-    grid_.max = header.bounding_box->max;
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(grid_.min[k]) || !std::isfinite(grid_.max[k]) || grid_.min[k] > grid_.max[k])
-        throw Error(source_, Location::none(), "the stream header's bounding box must be finite with min <= max");
-      top_[k] = static_cast<std::int32_t>(grid_.top(k));
-    }
-    step_ = grid_.step();
     FileHeader file;
     file.bits = options_.bits;
-    file.box = *header.bounding_box;
+    file.floating = !header.bounding_box || options_.floating || options_.bits == 0;
+    if (file.floating) {
+      positions_ = Positions::floating(options_.bits);
+    } else {
+      file.box = *header.bounding_box;
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(file.box.min[k]) || !std::isfinite(file.box.max[k]) || file.box.min[k] > file.box.max[k])
+          throw Error(source_, Location::none(), "the stream header's bounding box must be finite with min <= max");
+      positions_ = Positions::quantized(file.box, options_.bits);
+    }
     file.vertices = header.vertex_count;
     file.faces = header.face_count;
     file.faces_per_block = options_.faces_per_block;
@@ -98,13 +95,7 @@ class Encoder final : public StreamEncoder {
     close_face();
     const std::uint64_t index = vertices_read_++;
     if (index >= stream_detail::IndexMap<InputVertex>::kEmpty) fail("more vertices than the coder can number");
-    Grid g;
-    for (int k = 0; k < 3; ++k) {
-      const double t = std::floor((position[k] - grid_.min[k]) / step_ + 0.5);
-      if (!(t >= 0 && t <= top_[k]))
-        fail("vertex " + std::to_string(index) + " lies outside the header's bounding box (or is not finite)");
-      g[k] = static_cast<std::int32_t>(t);
-    }
+    if (const char* why = positions_.refuse(position)) fail("vertex " + std::to_string(index) + " " + why);
     std::uint32_t entry;
     if (free_pending_.empty()) {
       entry = static_cast<std::uint32_t>(pending_.size());
@@ -113,7 +104,7 @@ class Encoder final : public StreamEncoder {
       entry = free_pending_.back();
       free_pending_.pop_back();
     }
-    pending_[entry] = {g, static_cast<StreamIndex>(index)};
+    pending_[entry] = {position, static_cast<StreamIndex>(index)};
     inputs_.insert(static_cast<StreamIndex>(index), InputVertex{kNone, entry});
     ++element_;
   }
@@ -187,8 +178,17 @@ class Encoder final : public StreamEncoder {
     throw Error(source_, Location::element(element_), "streaming coder: " + message);
   }
 
+  // The bits since the last charge go to `field` (only with the breakdown on: a log2 each).
+  void charge(double StreamCodeBits::* field) {
+    if (!options_.breakdown) return;
+    const double now = encoder_.bits_spent();
+    stats_.bits.*field += now - mark_;
+    mark_ = now;
+  }
+
   void begin_op(Op op) {
     models_.op_model().encode(encoder_, op);
+    charge(&StreamCodeBits::op);
     models_.push_op(op);
   }
   void end_op() {
@@ -204,20 +204,28 @@ class Encoder final : public StreamEncoder {
     ++stats_.blocks;
     output_->write(block);
     encoder_ = RangeEncoder();
+    mark_ = encoder_.bits_spent();
     ops_in_block_ = 0;
   }
 
-  void code_position(const Grid& g, const Grid& prediction, Rule rule) {
+  // The input position at the current state (the float mode's step moves), coded.
+  Grid code_position(const std::array<double, 3>& position, const Grid& prediction, Rule rule) {
     const double before = encoder_.bits_spent();
-    models_.correctors.encode(encoder_, rule, Models::kOnePrediction, corrector(g, prediction, top_));
+    const Grid g = positions_.represent(position);
+    models_.correctors.encode(encoder_, rule, Models::kOnePrediction, positions_.corrector(g, prediction));
+    charge(rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
+           : rule == Rule::across ? &StreamCodeBits::across : &StreamCodeBits::within);
+    positions_.learn(g);
     models_.last_position = g;
     geometry_bits_ += encoder_.bits_spent() - before;
+    return g;
   }
 
   void code_lone(std::uint32_t entry, bool finalized) {
     begin_op(kLone);
     code_position(pending_[entry].position, models_.last_position, Rule::none);
     models_.lone_final.encode(encoder_, finalized);
+    charge(&StreamCodeBits::final);
     free_pending_.push_back(entry);
     ++stats_.vertices;
     ++stats_.lone;
@@ -227,8 +235,7 @@ class Encoder final : public StreamEncoder {
   // A new corner: its position, then it joins the active set.
   std::uint32_t code_new(StreamIndex input, const Grid& prediction, Rule rule) {
     InputVertex* v = inputs_.find(input);
-    const Grid g = pending_[v->pending].position;
-    code_position(g, prediction, rule);
+    const Grid g = code_position(pending_[v->pending].position, prediction, rule);
     free_pending_.push_back(v->pending);
     v->pending = kNone;
     v->slot = boundary_.add_vertex(g, stats_.vertices++);
@@ -242,9 +249,11 @@ class Encoder final : public StreamEncoder {
     SymbolModel& model = models_.cache_model(op, corner);
     if (s >= 0) {
       model.encode(encoder_, static_cast<std::uint32_t>(s));
+      charge(&StreamCodeBits::cache);
       ++stats_.cache_hits;
     } else {
       model.encode(encoder_, kCacheMiss);
+      charge(&StreamCodeBits::cache);
       encode_active(slot);
       ++stats_.index_codes;
     }
@@ -252,12 +261,14 @@ class Encoder final : public StreamEncoder {
 
   void encode_active(std::uint32_t slot) {
     encode_active_index(encoder_, models_.index_model(), boundary_.active_index(slot), boundary_.active_count());
+    charge(&StreamCodeBits::index);
   }
 
   void choose(const std::vector<std::uint32_t>& list, std::uint32_t id) {
     if (list.size() < 2) return;
     const auto at = static_cast<std::uint32_t>(std::find(list.begin(), list.end(), id) - list.begin());
     encoder_.encode_uniform(at, static_cast<std::uint32_t>(list.size() - 1));
+    charge(&StreamCodeBits::candidates);
   }
 
   bool active_now(StreamIndex input) const { return inputs_.find(input)->slot != kNone; }
@@ -301,6 +312,7 @@ class Encoder final : public StreamEncoder {
     const Op previous = models_.previous_op;
     begin_op(op);
     models_.degree_model().encode(encoder_, static_cast<std::uint32_t>(n - 3));
+    charge(&StreamCodeBits::degree);
     models_.previous_degree = degree_class(static_cast<std::uint32_t>(n));
     rotated_.resize(n);
     for (std::size_t j = 0; j < n; ++j) rotated_[j] = input[(r + j) % n];
@@ -312,6 +324,7 @@ class Encoder final : public StreamEncoder {
       for (std::size_t j = 0; j < n; ++j) {
         const bool old = active_now(rotated_[j]);
         models_.old_flag[corner_class(j)][previous_flag].encode(encoder_, old);
+        charge(&StreamCodeBits::old_flag);
         previous_flag = old ? 1 : 0;
         if (old) {
           named_[j] = slot_of(rotated_[j]);
@@ -331,6 +344,7 @@ class Encoder final : public StreamEncoder {
                                    : cached1 >= 0 ? static_cast<std::uint32_t>(kCacheSlots + cached1)
                                                   : kEdgeMiss;
       models_.edge_model(previous).encode(encoder_, symbol);
+      charge(&StreamCodeBits::edge);
       models_.previous_edge = edge_class(symbol);
       if (symbol < kCacheSlots) {
         choose(boundary_.vertex(s0).incoming, he);
@@ -347,8 +361,8 @@ class Encoder final : public StreamEncoder {
       named_[1] = s1;
       if (op == kAdd) {
         const Grid& across = boundary_.edge(he).across;
-        const Grid prediction = n == 3 ? parallelogram(position(0), position(1), across, top_)
-                                       : parallelogram(position(1), position(1), across, top_);
+        const Grid prediction = n == 3 ? positions_.parallelogram(position(0), position(1), across)
+                                       : positions_.parallelogram(position(1), position(1), across);
         named_[2] = code_new(rotated_[2], prediction, Rule::across);
         ++stats_.add;
       } else if (op == kJoin) {
@@ -366,16 +380,19 @@ class Encoder final : public StreamEncoder {
       SymbolModel& model = models_.next_model(op, j + 1 == n);
       if (!active_now(rotated_[j])) {
         model.encode(encoder_, kNew);
-        named_[j] = code_new(rotated_[j], parallelogram(position(j - 1), position(j - 3), position(j - 2), top_), Rule::within);
+        charge(&StreamCodeBits::next);
+        named_[j] = code_new(rotated_[j], positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)), Rule::within);
         continue;
       }
       named_[j] = slot_of(rotated_[j]);
       const std::uint32_t along = boundary_.find_edge(named_[j], named_[j - 1]);
       if (along != kNone) {
         model.encode(encoder_, kAlong);
+        charge(&StreamCodeBits::next);
         choose(boundary_.vertex(named_[j - 1]).incoming, along);
       } else {
         model.encode(encoder_, kOld);
+        charge(&StreamCodeBits::next);
         locate_old(op, j, named_[j]);
       }
     }
@@ -402,6 +419,7 @@ class Encoder final : public StreamEncoder {
       const std::uint32_t slot = awaiting_[i];
       const bool final = awaiting_final_[i] != 0;
       models_.final_model(boundary_.vertex(slot), boundary_.open_edges(slot)).encode(encoder_, final);
+      charge(&StreamCodeBits::final);
       if (final) {
         boundary_.finalize(slot);
         inputs_.erase(awaiting_input_[i]);
@@ -414,13 +432,11 @@ class Encoder final : public StreamEncoder {
   StreamCodeOptions options_;
   StreamCodeStats stats_;
   std::string source_;
-  Quantization grid_;
-  Tops top_{};
-  double step_ = 1;
+  Positions positions_ = Positions::floating(0);
   std::uint64_t vertices_read_ = 0, element_ = 0;
 
   struct Pending {
-    Grid position{};
+    std::array<double, 3> position{};  // the input's, represented when coded
     StreamIndex input = 0;
   };
   std::vector<Pending> pending_;
@@ -432,7 +448,7 @@ class Encoder final : public StreamEncoder {
   Models models_;
   RangeEncoder encoder_;
   std::uint32_t ops_in_block_ = 0;
-  double geometry_bits_ = 0;
+  double geometry_bits_ = 0, mark_ = 0;
   std::uint64_t coded_bytes_ = 0;
 
   std::vector<std::uint32_t> known_, named_;
