@@ -16,6 +16,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/mesh_source.h"
+#include "app/cli/progress.h"
 #include "app/cli/stream_code.h"
 #include "core/common/error.h"
 #include "core/common/input.h"
@@ -35,6 +36,7 @@ struct EncodeOptions {
   std::string input, output, coder = "degree", convention = "polystream";
   unsigned bits = 12;
   bool keep_order = false, lossless = false, json = false;
+  ProgressOptions progress;
 };
 
 QuantizationConvention convention_named(const std::string& name) {
@@ -48,7 +50,7 @@ int encode(const EncodeOptions& options) {
     if (options.lossless || options.keep_order || options.convention != "polystream")
       throw Error("the streaming coder keeps the face order, quantizes with the polystream convention and has no "
                   "--lossless mode");
-    return encode_streaming({options.input, options.output, options.bits, options.json});
+    return encode_streaming({options.input, options.output, options.bits, options.json, options.progress});
   }
   const SourceMesh source = load_any_mesh(options.input);
   print_warnings(source.warnings);
@@ -121,10 +123,11 @@ int encode(const EncodeOptions& options) {
 
 struct DecodeOptions {
   std::string input, output;
+  ProgressOptions progress;
 };
 
 int decode(const DecodeOptions& options) {
-  if (is_stream_coded_file(options.input)) return decode_streaming(options.input, options.output);
+  if (is_stream_coded_file(options.input)) return decode_streaming(options.input, options.output, options.progress);
   const InputBytes input = InputBytes::open_file(options.input);
   const auto* data = reinterpret_cast<const std::uint8_t*>(input.bytes().data());
   const CodedMesh coded = read_coded_mesh({data, input.bytes().size()}, options.input);
@@ -196,12 +199,14 @@ void add_coding_commands(CLI::App& app, Action& action) {
       ->capture_default_str();
   encode_command->add_flag("--keep-order", encode_options->keep_order, "also store the input's vertex and face order");
   encode_command->add_flag("--json", encode_options->json, "print one JSON object");
+  add_progress_options(*encode_command, encode_options->progress);  // the streaming coder's passes
   encode_command->callback([encode_options, &action] { action = [encode_options] { return encode(*encode_options); }; });
 
   auto decode_options = std::make_shared<DecodeOptions>();
   CLI::App* decode_command = app.add_subcommand("decode", "decompress to any mesh format (by extension)");
   decode_command->add_option("IN", decode_options->input, "compressed file")->required();
   decode_command->add_option("OUT", decode_options->output, "mesh file")->required();
+  add_progress_options(*decode_command, decode_options->progress);  // .pss input
   decode_command->callback([decode_options, &action] { action = [decode_options] { return decode(*decode_options); }; });
 
   auto trace_options = std::make_shared<TraceOptions>();

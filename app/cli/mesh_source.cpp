@@ -1,7 +1,9 @@
 #include "app/cli/mesh_source.h"
 
 #include <cstdio>
+#include <optional>
 
+#include "app/cli/progress.h"
 #include "app/cli/stream_code.h"
 #include "core/io/io.h"
 #include "core/streamcode/streamcode.h"
@@ -10,21 +12,24 @@ namespace ps::cli {
 
 bool is_stream_file(const std::string& path) { return stream_format_from_extension(path).has_value(); }
 
-SourceMesh load_any_mesh(const std::string& path) {
-  if (is_stream_coded_file(path)) {
+SourceMesh load_any_mesh(const std::string& path, Progress* progress) {
+  if (is_stream_coded_file(path) || is_stream_file(path)) {
+    const bool coded = is_stream_coded_file(path);
     MeshBuilder builder;
     StreamToMesh to_mesh(builder);
-    decode_stream_code_file(path, to_mesh);
-    return SourceMesh{builder.take(), "stream-coded", builder.warnings()};
+    std::optional<StreamProgress> counted;
+    if (progress) counted.emplace(to_mesh, *progress, coded ? "decoding" : "reading");
+    StreamSink& target = counted ? static_cast<StreamSink&>(*counted) : to_mesh;
+    std::string format = "stream-coded";
+    if (coded) decode_stream_code_file(path, target);
+    else format = std::string(stream_format_name(read_stream(path, target).format));
+    return SourceMesh{builder.take(), format, builder.warnings()};
   }
-  if (is_stream_file(path)) {
-    MeshBuilder builder;
-    StreamToMesh to_mesh(builder);
-    const StreamReadResult read = read_stream(path, to_mesh);
-    return SourceMesh{builder.take(), std::string(stream_format_name(read.format)), builder.warnings()};
-  }
-  LoadedMesh loaded = load_mesh(path);
-  return SourceMesh{std::move(loaded.mesh), std::string(format_name(loaded.format)), std::move(loaded.warnings)};
+  MeshBuilder builder;
+  std::optional<MeshProgress> counted;
+  if (progress) counted.emplace(builder, *progress, "reading");
+  ReadResult read = read_mesh(path, counted ? static_cast<MeshSink&>(*counted) : builder);
+  return SourceMesh{builder.take(), std::string(format_name(read.format)), std::move(read.warnings)};
 }
 
 namespace {
@@ -41,19 +46,27 @@ class PrintWarnings final : public StreamFilter {
 
 }  // namespace
 
-void stream_any_mesh(const std::string& path, StreamSink& out, bool keep_positions) {
+void stream_any_mesh(const std::string& path, StreamSink& out, bool keep_positions, Progress* progress) {
   PrintWarnings sink(out);
-  if (is_stream_coded_file(path)) {
-    decode_stream_code_file(path, sink);
-    return;
-  }
-  if (is_stream_file(path)) {
-    read_stream(path, sink);
+  if (is_stream_coded_file(path) || is_stream_file(path)) {
+    const bool coded = is_stream_coded_file(path);
+    std::optional<StreamProgress> counted;
+    if (progress) counted.emplace(sink, *progress, coded ? "decoding" : "reading");
+    StreamSink& target = counted ? static_cast<StreamSink&>(*counted) : sink;
+    if (coded) decode_stream_code_file(path, target);
+    else read_stream(path, target);
     return;
   }
   IndexedStreamer streamer(keep_positions);
-  read_mesh(path, streamer.first_pass());
-  read_mesh(path, streamer.second_pass(sink));
+  if (!progress) {
+    read_mesh(path, streamer.first_pass());
+    read_mesh(path, streamer.second_pass(sink));
+    return;
+  }
+  MeshProgress first(streamer.first_pass(), *progress, "reading (pass 1 of 2)");
+  read_mesh(path, first);
+  MeshProgress second(streamer.second_pass(sink), *progress, "streaming (pass 2 of 2)");
+  read_mesh(path, second);
 }
 
 void print_warnings(const std::vector<std::string>& warnings) {

@@ -2,9 +2,12 @@
 // core/reorder), writes OUT in any supported format (by extension, atomically) and prints the
 // layout quality before and after: the stream metrics of `polystream metrics` plus
 // meshoptimizer's ACMR/ATVR (FIFO of --cache-size entries) and vertex-fetch overfetch.
-// --out-of-core: spatial methods and bfs on files larger than memory, written as a streaming mesh.
+// --out-of-core: spatial methods and bfs on files larger than memory, written as a streaming mesh
+// (SMA/SMB), or straight into the streaming coder when OUT is .pss (--bits B): the reordered
+// stream's events go into core/streamcode's encoder, no intermediate file (docs/out-of-core.md).
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,6 +15,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/mesh_source.h"
 #include "app/cli/metrics_json.h"
+#include "app/cli/progress.h"
+#include "app/cli/stream_code.h"
 #include "core/common/error.h"
 #include "core/io/io.h"
 #include "core/reorder/reorder.h"
@@ -33,9 +38,30 @@ struct ReorderCommandOptions {
   bool strict = false;
   bool out_of_core = false;
   bool no_metrics = false;
+  bool no_before = false;
   std::string memory = "256M";
   std::string temp_dir;
+  std::optional<unsigned> bits;  // .pss output: the streaming coder's quantization
+  ProgressOptions progress;
 };
+
+constexpr unsigned kDefaultStreamBits = 16;
+constexpr const char* kStreamCoderName = "the streaming coder (.pss)";
+
+// Whether OUT is the streaming coder's file; --bits belongs to it alone.
+bool writes_stream_code(const ReorderCommandOptions& o) {
+  const bool pss = has_stream_code_extension(o.output);
+  if (o.bits && !pss)
+    throw Error("--bits: only a .pss output (the streaming coder) is quantized; " + o.output +
+                " is written with exact positions");
+  return pss;
+}
+
+std::unique_ptr<StreamEncoder> open_encoder(const ReorderCommandOptions& o) {
+  StreamCodeOptions options;
+  options.bits = o.bits.value_or(kDefaultStreamBits);
+  return open_stream_encoder(o.output, options);
+}
 
 std::string method_list() {
   std::string names;
@@ -141,7 +167,22 @@ std::string quality_text(const std::optional<LayoutQuality>& before, const Layou
   return text;
 }
 
-void write_result(IndexedMesh& mesh, const ReorderCommandOptions& o) {
+// What the streaming coder coded, for the report (nullopt for other outputs).
+struct Coded {
+  StreamCodeStats stats;
+  double seconds = 0;
+};
+
+std::optional<Coded> write_result(IndexedMesh& mesh, const ReorderCommandOptions& o) {
+  if (writes_stream_code(o)) {
+    const std::vector<std::string> dropped = stream_unstorable(mesh, std::string(kStreamCoderName));
+    if (o.strict && !dropped.empty()) throw Error(o.output, Location::none(), dropped.front());
+    print_warnings(dropped);
+    const auto start = std::chrono::steady_clock::now();
+    const std::unique_ptr<StreamEncoder> encoder = open_encoder(o);
+    stream_indexed_mesh(mesh, *encoder);
+    return Coded{encoder->stats(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  }
   if (const auto stream_format = stream_format_from_extension(o.output)) {
     const std::vector<std::string> dropped = stream_unstorable(mesh, *stream_format);
     if (o.strict && !dropped.empty()) throw Error(o.output, Location::none(), dropped.front());
@@ -149,18 +190,31 @@ void write_result(IndexedMesh& mesh, const ReorderCommandOptions& o) {
     const std::unique_ptr<StreamWriter> writer = open_stream_writer(o.output, *stream_format);
     stream_indexed_mesh(mesh, *writer);
     print_warnings(writer->warnings());
-    return;
+    return std::nullopt;
   }
   const auto format = format_from_extension(o.output);
   if (!format)
     throw Error(o.output, Location::none(), "unknown output format: expected one of .obj .smf .off .ply .stl .sma .smb");
   if (!o.strict) print_warnings(drop_unstorable(mesh, *format));
   save_mesh(mesh, o.output, *format);
+  return std::nullopt;
 }
 
-void print_report(const ReorderCommandOptions& o, ReorderMethod method, std::uint64_t vertices, std::uint64_t faces,
-                  const std::optional<LayoutQuality>& before, const LayoutQuality& after, double seconds) {
+struct RunFacts {
+  ReorderMethod method = ReorderMethod::hilbert;
+  std::uint64_t vertices = 0, faces = 0;
+  double seconds = 0;
+  std::optional<Coded> coded;
+  std::vector<OutOfCorePhase> phases;  // out of core
+  std::uint64_t temp_bytes = 0;
+};
+
+void print_report(const ReorderCommandOptions& o, const RunFacts& run, const std::optional<LayoutQuality>& before,
+                  const LayoutQuality& after) {
   const Measured measured{!o.out_of_core, !(o.out_of_core && o.no_metrics)};
+  const ReorderMethod method = run.method;
+  const std::uint64_t vertices = run.vertices, faces = run.faces;
+  const double seconds = run.seconds;
   if (o.json) {
     nlohmann::ordered_json out;
     out["method"] = reorder_method_name(method);
@@ -172,12 +226,22 @@ void print_report(const ReorderCommandOptions& o, ReorderMethod method, std::uin
     out["seconds"] = seconds;
     out["before"] = before ? quality_json(*before, measured) : nlohmann::ordered_json();
     out["after"] = quality_json(after, measured);
+    out["coded"] = run.coded ? stream_code_json(run.coded->stats, o.bits.value_or(kDefaultStreamBits), run.coded->seconds)
+                             : nlohmann::ordered_json();
+    if (o.out_of_core) {
+      nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+      for (const OutOfCorePhase& phase : run.phases) phases.push_back({{"phase", phase.name}, {"seconds", phase.seconds}});
+      out["phases"] = std::move(phases);
+      out["temp_bytes_written"] = run.temp_bytes;
+    }
     std::printf("%s\n", out.dump(2).c_str());
     return;
   }
   std::printf("%s -> %s: %s, %llu vertices, %llu faces, %.3f s\n%s", o.input.c_str(), o.output.c_str(),
               std::string(reorder_method_name(method)).c_str(), static_cast<unsigned long long>(vertices),
               static_cast<unsigned long long>(faces), seconds, quality_text(before, after, measured).c_str());
+  if (run.coded)
+    std::printf("coded (stream): %s\n", stream_code_text(run.coded->stats, o.bits.value_or(kDefaultStreamBits)).c_str());
 }
 
 int reorder_out_of_core_command(const ReorderCommandOptions& o, const ReorderOptions& options) {
@@ -190,22 +254,53 @@ int reorder_out_of_core_command(const ReorderCommandOptions& o, const ReorderOpt
   ooc.temp_dir = o.temp_dir;
   ooc.cache_size = o.cache_size;
   ooc.stream_metrics = !o.no_metrics;
-  const OutOfCoreReport report = reorder_out_of_core(o.input, o.output, ooc);
+  ooc.measure_before = !o.no_before;
+  Progress progress(o.progress);
+  if (progress.enabled())
+    ooc.progress = [&progress](const OutOfCoreProgress& p) { progress.update(p.phase, p.done, p.total); };
+  const bool coded = writes_stream_code(o);
+  if (!coded && !stream_format_from_extension(o.output))
+    throw Error(o.output, Location::none(),
+                "out-of-core reordering writes a streaming mesh: expected .smb or .sma, or .pss (the streaming coder)");
+  RunFacts run;
+  run.method = ooc.method;
+  OutOfCoreReport report;
+  if (coded) {
+    const std::unique_ptr<StreamEncoder> encoder = open_encoder(o);
+    report = reorder_out_of_core(o.input, *encoder, kStreamCoderName, ooc);
+    double writing = 0;  // the encoder runs in the last phase, as its events arrive
+    if (!report.phases.empty()) writing = report.phases.back().seconds;
+    run.coded = Coded{encoder->stats(), writing};
+  } else {
+    report = reorder_out_of_core(o.input, o.output, ooc);
+  }
+  progress.finish();
   print_warnings(report.warnings);
-  print_report(o, report.method, report.vertices, report.faces, report.before, report.after, report.seconds);
+  run.vertices = report.vertices;
+  run.faces = report.faces;
+  run.seconds = report.seconds;
+  run.phases = report.phases;
+  run.temp_bytes = report.temp_bytes_written;
+  print_report(o, run, report.before, report.after);
   return 0;
 }
 
 int reorder(const ReorderCommandOptions& o) {
   const ReorderOptions options = core_options(o);
   if (o.cache_size < 3) throw Error("--cache-size: the vertex cache must hold at least 3 vertices");
+  writes_stream_code(o);  // refuses --bits for other outputs before any work
+  if (o.no_before && !o.out_of_core) throw Error("--no-before: only with --out-of-core");
   if (o.out_of_core) return reorder_out_of_core_command(o, options);
   SourceMesh source = load_any_mesh(o.input);
   print_warnings(source.warnings);
   const ReorderReport report = reorder_mesh(source.mesh, options, o.cache_size);
-  write_result(source.mesh, o);
-  print_report(o, report.method, source.mesh.vertex_count(), source.mesh.face_count(), report.before, report.after,
-               report.seconds);
+  RunFacts run;
+  run.method = report.method;
+  run.vertices = source.mesh.vertex_count();
+  run.faces = source.mesh.face_count();
+  run.seconds = report.seconds;
+  run.coded = write_result(source.mesh, o);
+  print_report(o, run, report.before, report.after);
   return 0;
 }
 
@@ -215,7 +310,8 @@ void add_reorder_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<ReorderCommandOptions>();
   CLI::App* command = app.add_subcommand("reorder", "reorder faces and vertices; print the layout quality before and after");
   command->add_option("IN", o->input, "input mesh")->required();
-  command->add_option("OUT", o->output, "output mesh (.obj .smf .off .ply .stl .sma .smb)")->required();
+  command->add_option("OUT", o->output, "output mesh (.obj .smf .off .ply .stl .sma .smb), or .pss: the streaming coder")
+      ->required();
   command->add_option("--method", o->method,
                       "one of " + method_list() +
                           " (degree, degree-current, degree-zero, degree-breadth, facefixer, edgebreaker: the order "
@@ -231,11 +327,15 @@ void add_reorder_command(CLI::App& app, Action& action) {
   command->add_option("--cache-size", o->cache_size, "vertex cache entries for ACMR/ATVR (default 16)");
   command->add_flag("--strict", o->strict, "fail instead of dropping what the output format cannot store");
   command->add_flag("--out-of-core", o->out_of_core,
-                    "axis, morton, hilbert, bfs into .smb/.sma in bounded memory with temporary files");
+                    "axis, morton, hilbert, bfs into .smb/.sma/.pss in bounded memory with temporary files");
   command->add_flag("--no-metrics", o->no_metrics,
                     "--out-of-core: only ACMR/ATVR (the stream metrics need memory ~ the front span)");
   command->add_option("--memory", o->memory, "--out-of-core: memory for sorting and caches (default 256M)");
   command->add_option("--temp-dir", o->temp_dir, "--out-of-core: where temporary files go (default: system temp)");
+  command->add_flag("--no-before", o->no_before, "--out-of-core: do not measure the input's layout (a third less time)");
+  command->add_option("--bits", o->bits, "OUT.pss: quantization bits over the longest side (8..24, default 16)")
+      ->check(CLI::Range(8u, 24u));
+  add_progress_options(*command, o->progress);
   command->callback([o, &action] { action = [o] { return reorder(*o); }; });
 }
 

@@ -3,7 +3,11 @@
 // read incrementally (SMA/SMB directly, OBJ/PLY through the two-pass interleaving) and the
 // output written incrementally (SMA/SMB; other formats through the in-core builder).
 
+#include <nlohmann/json.hpp>
 #include <string>
+
+#include "app/cli/progress.h"
+#include "core/streamcode/streamcode.h"
 
 namespace ps::cli {
 
@@ -11,11 +15,20 @@ struct StreamEncodeRequest {
   std::string input, output;
   unsigned bits = 12;
   bool json = false;
+  ProgressOptions progress;
 };
 int encode_streaming(const StreamEncodeRequest& request);
 
 // Whether `path` starts with the streaming coder's magic.
 bool is_stream_coded_file(const std::string& path);
-int decode_streaming(const std::string& input, const std::string& output);
+// Whether `path` names a streaming-coded output (".pss", any case).
+bool has_stream_code_extension(const std::string& path);
+int decode_streaming(const std::string& input, const std::string& output, const ProgressOptions& progress = {});
+
+// What an encoder coded, as `encode --coder stream --json` reports it (also under "coded" in
+// `reorder ... OUT.pss --json`); `seconds` is the time the encoding ran.
+nlohmann::ordered_json stream_code_json(const StreamCodeStats& stats, unsigned bits, double seconds);
+// The same in one line: "N vertices, F faces, connectivity C bpv, geometry G bpv (B bits), ...".
+std::string stream_code_text(const StreamCodeStats& stats, unsigned bits);
 
 }  // namespace ps::cli

@@ -97,17 +97,58 @@ struct ByN {
   bool operator()(const StreamVertex& a, const StreamVertex& b) const { return a.n < b.n; }
 };
 
+// --- progress and phase times --------------------------------------------------------------
+// One phase of the run: counts its elements, tells the options' callback every kTick of them
+// and at the end, and records its wall time in the report when it goes.
+class Phase {
+ public:
+  Phase(const OutOfCoreOptions& options, OutOfCoreReport& report, const char* name, std::uint64_t total)
+      : callback_(&options.progress), report_(&report), name_(name), total_(total),
+        start_(std::chrono::steady_clock::now()) {
+    if (*callback_) (*callback_)({name_, 0, total_});
+  }
+  ~Phase() {
+    if (*callback_) (*callback_)({name_, total_ ? total_ : done_, total_ ? total_ : done_});
+    report_->phases.push_back({name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()});
+  }
+  Phase(const Phase&) = delete;
+  Phase& operator=(const Phase&) = delete;
+
+  void tick() {
+    if ((++done_ & (kTick - 1)) == 0 && *callback_) (*callback_)({name_, done_, total_});
+  }
+  void set_total(std::uint64_t total) { total_ = total; }
+
+ private:
+  static constexpr std::uint64_t kTick = 1 << 16;
+  const std::function<void(const OutOfCoreProgress&)>* callback_;
+  OutOfCoreReport* report_;
+  const char* name_;
+  std::uint64_t total_ = 0, done_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Makes the phases of one run.
+struct Phases {
+  const OutOfCoreOptions& options;
+  OutOfCoreReport& report;
+  std::unique_ptr<Phase> start(const char* name, std::uint64_t total) const {
+    return std::make_unique<Phase>(options, report, name, total);
+  }
+};
+
 // --- the reading pass ---------------------------------------------------------------------
 // Writes positions, degrees and corners to temporary files and collects what the stream header
 // needs; counts what a stream cannot hold.
 class Collector final : public MeshSink {
  public:
-  Collector(TempDirectory& dir, std::string input, std::size_t sort_memory)
-      : dir_(dir), input_(std::move(input)), sort_memory_(sort_memory) {
+  Collector(TempDirectory& dir, std::string input, std::size_t sort_memory, Phase& progress)
+      : dir_(dir), input_(std::move(input)), sort_memory_(sort_memory), progress_(progress) {
     open_files();
   }
 
   void begin(const MeshHeader& header) override {
+    if (header.vertex_count && header.face_count) progress_.set_total(*header.vertex_count + *header.face_count);
     position_type = header.position_type;
     comments.insert(comments.end(), header.comments.begin(), header.comments.end());
     if (!header.vertex_properties.empty()) vertex_properties = header.vertex_properties.size();
@@ -115,6 +156,7 @@ class Collector final : public MeshSink {
   }
   void vertex(const VertexRecord& record) override {
     if (vertices >= kMaxCount) throw Error(input_, Location::element(vertices), "more than 2^32 - 2 vertices");
+    progress_.tick();
     positions_->write(record.position);
     grid.include(record.position);
     // The stream header's bounding box, computed as stream_indexed_mesh does.
@@ -135,6 +177,7 @@ class Collector final : public MeshSink {
                   "a face with " + std::to_string(record.vertices.size()) +
                       " vertices: a streaming mesh needs at least 3 per face");
     const auto f = static_cast<std::uint32_t>(faces);
+    progress_.tick();
     degrees_->write(static_cast<std::uint32_t>(record.vertices.size()));
     for (std::size_t k = 0; k < record.vertices.size(); ++k) {
       const std::uint32_t v = record.vertices[k];
@@ -203,6 +246,7 @@ class Collector final : public MeshSink {
   TempDirectory& dir_;
   std::string input_;
   std::size_t sort_memory_;
+  Phase& progress_;
   std::unique_ptr<RecordWriter<Position>> positions_;
   std::unique_ptr<RecordWriter<std::uint32_t>> degrees_, corners_;
   std::unique_ptr<ExternalSorter<CornerOfVertex, ByVfk>> by_vertex_;
@@ -279,8 +323,8 @@ struct Measurement {
 // --- the back half: from face ranks to the stream --------------------------------------------
 class Pipeline {
  public:
-  Pipeline(TempDirectory& dir, const Collector& input, std::size_t sort_memory)
-      : dir_(dir), in_(input), memory_(sort_memory) {}
+  Pipeline(TempDirectory& dir, const Collector& input, std::size_t sort_memory, Phases phases)
+      : dir_(dir), in_(input), memory_(sort_memory), phases_(phases) {}
 
   // Ranks by spatial key: (key, f) sorted; the result maps f -> r, sorted by f.
   SortedRecords<FaceRank, ByF> spatial_ranks(const SortedRecords<CornerOfVertex, ByVfk>& by_vertex, SpatialCurve curve,
@@ -288,6 +332,7 @@ class Pipeline {
     const int axis_index = resolve_axis(in_.grid, axis);
     ExternalSorter<FaceKeyRecord, ByKeyF> keys(dir_, "face-keys", memory_);
     {
+      const auto progress = phases_.start("centroids", in_.vertices + in_.faces);
       // Corners with their positions, in (f, k) order.
       ExternalSorter<CornerPosition, ByFk> corner_positions(dir_, "corner-positions", memory_);
       RecordReader<Position> positions(in_.positions_path());
@@ -298,6 +343,7 @@ class Pipeline {
       for (std::uint64_t v = 0; v < in_.vertices; ++v) {
         positions.next(p);
         for (; more && corner.v == v; more = corners.next(corner)) corner_positions.push({corner.f, corner.k, p});
+        progress->tick();
       }
       const auto sorted = corner_positions.finish();
       auto reader = sorted.open();
@@ -307,32 +353,44 @@ class Pipeline {
         CentroidSum sum;
         for (; have && cp.f == f; have = reader.next(cp)) sum.add(cp.p);
         keys.push({spatial_key(in_.grid, curve, axis_index, sum.centroid()), static_cast<std::uint32_t>(f), 0});
+        progress->tick();
       }
     }
+    const auto progress = phases_.start("sorting faces", in_.faces);
     ExternalSorter<FaceRank, ByF> ranks(dir_, "face-ranks", memory_);
     const auto sorted = keys.finish();
     auto reader = sorted.open();
     FaceKeyRecord record{};
-    for (std::uint32_t r = 0; reader.next(record); ++r) ranks.push({record.f, r});
+    for (std::uint32_t r = 0; reader.next(record); ++r) {
+      ranks.push({record.f, r});
+      progress->tick();
+    }
     return ranks.finish();
   }
 
   // Ranks in breadth-first order (out_of_core_bfs.cpp), sorted by f.
   SortedRecords<FaceRank, ByF> breadth_first_ranks(TraversalSeed seed, std::optional<std::uint32_t> seed_face,
                                                    std::size_t memory_bytes) {
+    const auto progress = phases_.start("breadth-first", in_.faces);
     ExternalSorter<FaceRank, ByF> ranks(dir_, "face-ranks", memory_);
     const OutOfCoreMesh mesh{in_.degrees_path(), in_.corners_path(), in_.vertices, in_.faces, in_.corners};
     std::uint32_t r = 0;
-    breadth_first_out_of_core(dir_, mesh, seed, seed_face, memory_bytes,
-                              [&](std::uint32_t f) { ranks.push({f, r++}); });
+    breadth_first_out_of_core(dir_, mesh, seed, seed_face, memory_bytes, [&](std::uint32_t f) {
+      ranks.push({f, r++});
+      progress->tick();
+    });
     return ranks.finish();
   }
 
-  // The compact pre-order stream for these ranks (nullptr: r = f) into `sink`.
-  void stream(const SortedRecords<FaceRank, ByF>* ranks, StreamSink& sink) {
+  // The compact pre-order stream for these ranks (nullptr: r = f) into `sink`. `what` prefixes
+  // the phase names ("" for the output, "input order: " for the layout before).
+  void stream(const SortedRecords<FaceRank, ByF>* ranks, StreamSink& sink, const std::string& what = "") {
+    const std::string ranking = what + "ranking corners", numbering = what + "numbering vertices",
+                      joining = what + "joining positions", writing = what + "writing";
     // Corners with their ranks, sorted by vertex.
     ExternalSorter<RankedCorner, ByVrk> ranked(dir_, "ranked-corners", memory_);
     {
+      const auto progress = phases_.start(ranking.c_str(), in_.faces);
       RecordReader<std::uint32_t> degrees(in_.degrees_path()), corners(in_.corners_path());
       std::optional<typename SortedRecords<FaceRank, ByF>::Reader> rank_reader;
       if (ranks) rank_reader.emplace(ranks->open());
@@ -349,6 +407,7 @@ class Pipeline {
           corners.next(v);
           ranked.push({v, r, k});
         }
+        progress->tick();
       }
     }
     const auto by_vertex = ranked.finish();
@@ -357,6 +416,7 @@ class Pipeline {
     std::uint64_t referenced = 0;
     ExternalSorter<VertexNumber, ByVertex> numbers(dir_, "vertex-numbers", memory_);
     {
+      const auto progress = phases_.start(numbering.c_str(), in_.corners);
       ExternalSorter<FirstUse, ByFirstUse> first_uses(dir_, "first-uses", memory_);
       auto reader = by_vertex.open();
       RankedCorner c{};
@@ -364,7 +424,7 @@ class Pipeline {
       while (have) {
         FirstUse use{c.r, c.k, c.v, c.r, c.k};
         const std::uint32_t v = c.v;
-        for (; have && c.v == v; have = reader.next(c))
+        for (; have && c.v == v; have = reader.next(c), progress->tick())
           if (c.r != use.last_r) {
             use.last_r = c.r;  // the first corner of a later face
             use.last_k = c.k;
@@ -383,6 +443,7 @@ class Pipeline {
     ExternalSorter<StreamCorner, ByRk> stream_corners(dir_, "stream-corners", memory_);
     ExternalSorter<StreamVertex, ByN> stream_vertices(dir_, "stream-vertices", memory_);
     {
+      const auto progress = phases_.start(joining.c_str(), in_.vertices);
       RecordReader<Position> positions(in_.positions_path());
       auto number_reader = numbered.open();
       auto corner_reader = by_vertex.open();
@@ -402,12 +463,14 @@ class Pipeline {
         } else {
           stream_vertices.push({unreferenced++, 0, p});
         }
+        progress->tick();
       }
     }
     const auto corners_sorted = stream_corners.finish();
     const auto vertices_sorted = stream_vertices.finish();
 
     // The stream.
+    const auto progress = phases_.start(writing.c_str(), in_.faces);
     StreamHeader header;
     header.vertex_count = in_.vertices;
     header.face_count = in_.faces;
@@ -437,6 +500,7 @@ class Pipeline {
       }
       sink.face(face);
       for (const StreamIndex v : finalized) sink.finalize(v);
+      progress->tick();
     }
     while (vertex_reader.next(next_vertex)) {
       sink.vertex(next_vertex.p);
@@ -449,6 +513,7 @@ class Pipeline {
   TempDirectory& dir_;
   const Collector& in_;
   std::size_t memory_;
+  Phases phases_;
 };
 
 // The spatial curve of a method; nullopt for breadth-first.
@@ -464,8 +529,7 @@ std::optional<SpatialCurve> curve_for(ReorderMethod method) {
               std::string(reorder_method_name(method)));
 }
 
-void add_drop_warnings(const Collector& in, StreamFormat format, std::vector<std::string>& warnings) {
-  const std::string name = format == StreamFormat::smb ? "SMB" : "SMA";
+void add_drop_warnings(const Collector& in, const std::string& name, std::vector<std::string>& warnings) {
   if (in.vertex_properties) warnings.push_back(name + " cannot store vertex properties: dropped " +
                                                std::to_string(in.vertex_properties) + " of them");
   if (in.face_properties) warnings.push_back(name + " cannot store face properties: dropped " +
@@ -481,27 +545,44 @@ void add_drop_warnings(const Collector& in, StreamFormat format, std::vector<std
     warnings.push_back(name + " cannot store extra element '" + element + "': dropped");
 }
 
-}  // namespace
-
-OutOfCoreReport reorder_out_of_core(const std::string& input, const std::string& output,
-                                    const OutOfCoreOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const std::optional<SpatialCurve> curve = curve_for(options.method);
-  const auto format = stream_format_from_extension(output);
-  if (!format)
-    throw Error(output, Location::none(), "out-of-core reordering writes a streaming mesh: expected .smb or .sma");
+void check_options(const OutOfCoreOptions& options) {
   if (options.memory_bytes < (std::size_t(1) << 20))
     throw Error("out-of-core reordering needs at least 1 MiB of memory, not " + std::to_string(options.memory_bytes) +
                 " bytes");
   if (options.cache_size < 3)
     throw Error("the vertex cache must hold at least 3 vertices, not " + std::to_string(options.cache_size));
+}
+
+}  // namespace
+
+OutOfCoreReport reorder_out_of_core(const std::string& input, const std::string& output,
+                                    const OutOfCoreOptions& options) {
+  curve_for(options.method);  // refuses other methods before anything is written
+  const auto format = stream_format_from_extension(output);
+  if (!format)
+    throw Error(output, Location::none(), "out-of-core reordering writes a streaming mesh: expected .smb or .sma");
+  check_options(options);
+  const std::unique_ptr<StreamWriter> writer = open_stream_writer(output, *format);
+  OutOfCoreReport report = reorder_out_of_core(input, *writer, *format == StreamFormat::smb ? "SMB" : "SMA", options);
+  const std::vector<std::string> writer_warnings = writer->warnings();
+  report.warnings.insert(report.warnings.end(), writer_warnings.begin(), writer_warnings.end());
+  return report;
+}
+
+OutOfCoreReport reorder_out_of_core(const std::string& input, StreamSink& output, const std::string& output_name,
+                                    const OutOfCoreOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::optional<SpatialCurve> curve = curve_for(options.method);
+  check_options(options);
   // At most three sorters fill at once (and their readers merge within the same budget).
   const std::size_t sort_memory = options.memory_bytes / 4;
 
   OutOfCoreReport report;
   report.method = options.method;
+  const Phases phases{options, report};
   TempDirectory dir(options.temp_dir);
-  Collector collector(dir, input, sort_memory);
+  std::unique_ptr<Phase> reading = phases.start("reading", 0);
+  Collector collector(dir, input, sort_memory, *reading);
   if (stream_format_from_extension(input)) {
     StreamToMesh adapter(collector);
     read_stream(input, adapter);
@@ -510,15 +591,16 @@ OutOfCoreReport reorder_out_of_core(const std::string& input, const std::string&
     report.warnings = read_mesh(input, collector).warnings;
   }
   auto by_vertex = collector.finish();
+  reading.reset();
   if (collector.faces > 0 && collector.highest_vertex >= collector.vertices)
     throw Error(input, Location::none(),
                 "a face references vertex " + std::to_string(collector.highest_vertex) + ", but the file has " +
                     std::to_string(collector.vertices) + " vertices");
-  add_drop_warnings(collector, *format, report.warnings);
+  add_drop_warnings(collector, output_name, report.warnings);
   report.vertices = collector.vertices;
   report.faces = collector.faces;
 
-  Pipeline pipeline(dir, collector, sort_memory);
+  Pipeline pipeline(dir, collector, sort_memory, phases);
   SortedRecords<FaceRank, ByF> ranks;
   if (curve) {
     ranks = pipeline.spatial_ranks(by_vertex, *curve, options.axis);
@@ -530,18 +612,15 @@ OutOfCoreReport reorder_out_of_core(const std::string& input, const std::string&
   if (options.measure_before) {
     Measurement before(options.stream_metrics, options.cache_size);
     StreamTee tee(before.sinks());
-    pipeline.stream(nullptr, tee);
+    pipeline.stream(nullptr, tee, "input order: ");
     report.before = before.quality(options.cache_size);
   }
-  const std::unique_ptr<StreamWriter> writer = open_stream_writer(output, *format);
   Measurement after(options.stream_metrics, options.cache_size);
   std::vector<StreamSink*> sinks = after.sinks();
-  sinks.insert(sinks.begin(), writer.get());
+  sinks.insert(sinks.begin(), &output);
   StreamTee tee(std::move(sinks));
   pipeline.stream(&ranks, tee);
   report.after = after.quality(options.cache_size);
-  const std::vector<std::string> writer_warnings = writer->warnings();
-  report.warnings.insert(report.warnings.end(), writer_warnings.begin(), writer_warnings.end());
   report.temp_bytes_written = dir.bytes_written;
   report.sort_runs = dir.runs;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -31,6 +31,7 @@
 // meshoptimizer's vertex-fetch statistics.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -287,6 +288,15 @@ ReorderReport reorder_mesh(IndexedMesh& mesh, const ReorderOptions& options,
 // Also in memory: the faces of the edge being processed (one non-manifold edge shared by k
 // faces holds k records of 24 bytes).
 
+// Where a long run is: `phase` names the pass ("reading", "centroids", ..., "writing"), `done`
+// of `total` its elements (total 0: not known, e.g. an OBJ being read). Called from the passes'
+// loops every few ten thousand elements and once at each phase's end (done == total), so a
+// reporter must rate-limit what it prints.
+struct OutOfCoreProgress {
+  const char* phase = "";
+  std::uint64_t done = 0, total = 0;
+};
+
 struct OutOfCoreOptions {
   ReorderMethod method = ReorderMethod::hilbert;  // axis, morton, hilbert or breadth_first
   SortAxis axis = SortAxis::longest;
@@ -297,6 +307,13 @@ struct OutOfCoreOptions {
   bool measure_before = true;
   bool stream_metrics = true;
   std::uint32_t cache_size = kDefaultCacheSize;
+  std::function<void(const OutOfCoreProgress&)> progress;  // may be empty
+};
+
+// One phase's wall time, in the order they ran.
+struct OutOfCorePhase {
+  std::string name;
+  double seconds = 0;
 };
 
 struct OutOfCoreReport {
@@ -308,10 +325,18 @@ struct OutOfCoreReport {
   std::uint64_t temp_bytes_written = 0;  // all temporary files together
   std::uint64_t sort_runs = 0;           // runs written by all external sorts
   std::vector<std::string> warnings;     // reader warnings, dropped data, writer warnings
+  std::vector<OutOfCorePhase> phases;    // where the time went
   double seconds = 0;
 };
 
 OutOfCoreReport reorder_out_of_core(const std::string& input, const std::string& output,
+                                    const OutOfCoreOptions& options = {});
+
+// The same reordered compact pre-order stream into any sink (begin ... end), e.g. the streaming
+// coder's encoder (core/streamcode), so that no intermediate stream file is written. The header
+// has the counts and the bounding box of all positions. `output_name` names the sink in the
+// warnings about what it cannot store ("SMB cannot store face groups: dropped").
+OutOfCoreReport reorder_out_of_core(const std::string& input, StreamSink& output, const std::string& output_name,
                                     const OutOfCoreOptions& options = {});
 
 }  // namespace ps

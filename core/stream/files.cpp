@@ -50,8 +50,11 @@ std::unique_ptr<ByteOutput> string_output(std::string& buffer) { return std::mak
 }  // namespace stream_detail
 
 std::vector<std::string> stream_unstorable(const IndexedMesh& mesh, StreamFormat format) {
+  return stream_unstorable(mesh, std::string(format == StreamFormat::smb ? "SMB" : "SMA"));
+}
+
+std::vector<std::string> stream_unstorable(const IndexedMesh& mesh, const std::string& name) {
   std::vector<std::string> dropped;
-  const std::string name = format == StreamFormat::smb ? "SMB" : "SMA";
   for (const PropertyColumn& column : mesh.vertex_properties)
     dropped.push_back(name + " cannot store vertex property '" + column.spec.name + "': dropped");
   for (const PropertyColumn& column : mesh.face_properties)

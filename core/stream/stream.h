@@ -209,6 +209,8 @@ std::optional<StreamFormat> stream_format_from_extension(std::string_view path);
 // ("SMB cannot store vertex property 'confidence': dropped"): the CLI prints them (or refuses
 // with --strict), the GUI's Export lists them.
 std::vector<std::string> stream_unstorable(const IndexedMesh& mesh, StreamFormat format);
+// The same for any stream consumer, named in the warnings (e.g. "the streaming coder").
+std::vector<std::string> stream_unstorable(const IndexedMesh& mesh, const std::string& name);
 
 struct StreamReadResult {
   StreamFormat format = StreamFormat::sma;
