@@ -37,6 +37,8 @@ struct EncodeOptions {
   unsigned bits = 12;
   bool keep_order = false, lossless = false, json = false;
   ProgressOptions progress;
+  bool out_of_core = false;
+  std::string memory = "256M", temp_dir;
 };
 
 QuantizationConvention convention_named(const std::string& name) {
@@ -50,8 +52,10 @@ int encode(const EncodeOptions& options) {
     if (options.lossless || options.keep_order || options.convention != "polystream")
       throw Error("the streaming coder keeps the face order, quantizes with the polystream convention and has no "
                   "--lossless mode");
-    return encode_streaming({options.input, options.output, options.bits, options.json, options.progress});
+    return encode_streaming({options.input, options.output, options.bits, options.json, options.progress,
+                             options.out_of_core, options.memory, options.temp_dir});
   }
+  if (options.out_of_core) throw Error("--out-of-core: only with --coder stream (the other coders hold the mesh)");
   const SourceMesh source = load_any_mesh(options.input);
   print_warnings(source.warnings);
   ConnectivityOptions coding;
@@ -200,6 +204,10 @@ void add_coding_commands(CLI::App& app, Action& action) {
   encode_command->add_flag("--keep-order", encode_options->keep_order, "also store the input's vertex and face order");
   encode_command->add_flag("--json", encode_options->json, "print one JSON object");
   add_progress_options(*encode_command, encode_options->progress);  // the streaming coder's passes
+  encode_command->add_flag("--out-of-core", encode_options->out_of_core,
+                           "--coder stream: the file's face order in bounded memory with temporary files");
+  encode_command->add_option("--memory", encode_options->memory, "--out-of-core: memory for sorting (default 256M)");
+  encode_command->add_option("--temp-dir", encode_options->temp_dir, "--out-of-core: where temporary files go");
   encode_command->callback([encode_options, &action] { action = [encode_options] { return encode(*encode_options); }; });
 
   auto decode_options = std::make_shared<DecodeOptions>();

@@ -16,6 +16,7 @@
 #include "app/cli/mesh_source.h"
 #include "app/cli/metrics_json.h"
 #include "app/cli/progress.h"
+#include "app/cli/size_option.h"
 #include "app/cli/stream_code.h"
 #include "core/common/error.h"
 #include "core/io/io.h"
@@ -46,7 +47,6 @@ struct ReorderCommandOptions {
 };
 
 constexpr unsigned kDefaultStreamBits = 16;
-constexpr const char* kStreamCoderName = "the streaming coder (.pss)";
 
 // Whether OUT is the streaming coder's file; --bits belongs to it alone.
 bool writes_stream_code(const ReorderCommandOptions& o) {
@@ -76,18 +76,6 @@ T choice(const std::map<std::string, T>& choices, const std::string& value, cons
   std::string names;
   for (const auto& [name, unused] : choices) names += (names.empty() ? "" : ", ") + name;
   throw Error(std::string(option) + ": '" + value + "' is not one of " + names);
-}
-
-// "64M", "1G", "500000", "512K": bytes (K, M, G are powers of 1024).
-std::size_t parse_memory(const std::string& text) {
-  std::size_t digits = 0;
-  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
-  const std::string unit = text.substr(digits);
-  const std::map<std::string, std::size_t> units{{"", 1}, {"K", 1u << 10}, {"M", 1u << 20}, {"G", std::size_t(1) << 30}};
-  const auto it = units.find(unit);
-  if (digits == 0 || digits > 12 || it == units.end())
-    throw Error("--memory: '" + text + "' is not a size such as 64M, 1G or 500000");
-  return static_cast<std::size_t>(std::stoull(text.substr(0, digits))) * it->second;
 }
 
 ReorderOptions core_options(const ReorderCommandOptions& o) {
@@ -250,7 +238,7 @@ int reorder_out_of_core_command(const ReorderCommandOptions& o, const ReorderOpt
   ooc.axis = options.axis;
   ooc.seed = options.seed;
   ooc.seed_face = options.seed_face;
-  ooc.memory_bytes = parse_memory(o.memory);
+  ooc.memory_bytes = parse_memory_size(o.memory);
   ooc.temp_dir = o.temp_dir;
   ooc.cache_size = o.cache_size;
   ooc.stream_metrics = !o.no_metrics;

@@ -1,6 +1,7 @@
 #include "app/cli/size_option.h"
 
 #include <charconv>
+#include <map>
 
 #include "core/common/error.h"
 
@@ -40,6 +41,17 @@ ElementRange parse_element_range(const std::string& option, const std::string& t
   }
   if (!ok) throw Error(option + " '" + text + "': expected B:E with B < E (or B: for the rest), e.g. 0:1000");
   return range;
+}
+
+std::size_t parse_memory_size(const std::string& text) {
+  std::size_t digits = 0;
+  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+  const std::string unit = text.substr(digits);
+  const std::map<std::string, std::size_t> units{{"", 1}, {"K", 1u << 10}, {"M", 1u << 20}, {"G", std::size_t(1) << 30}};
+  const auto it = units.find(unit);
+  if (digits == 0 || digits > 12 || it == units.end())
+    throw Error("--memory: '" + text + "' is not a size such as 64M, 1G or 500000");
+  return static_cast<std::size_t>(std::stoull(text.substr(0, digits))) * it->second;
 }
 
 }  // namespace ps::cli

@@ -1,5 +1,6 @@
 #pragma once
 // "WxH" image sizes, as `layout --size` and `polystream-gui --size` take them.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,4 +20,8 @@ struct ElementRange {
   std::optional<std::uint64_t> end;
 };
 ElementRange parse_element_range(const std::string& option, const std::string& text);
+
+// "64M", "1G", "500000", "512K": bytes (K, M, G are powers of 1024), as --memory takes them
+// (reorder --out-of-core, encode --coder stream --out-of-core). Throws ps::Error naming the text.
+std::size_t parse_memory_size(const std::string& text);
 }  // namespace ps::cli

@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/mesh_source.h"
+#include "app/cli/size_option.h"
 #include "core/common/error.h"
 #include "core/io/io.h"
+#include "core/reorder/reorder.h"
 #include "core/streamcode/streamcode.h"
 
 namespace ps::cli {
@@ -112,7 +114,17 @@ int encode_streaming(const StreamEncodeRequest& request) {
   Progress progress(request.progress);
   const auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<StreamEncoder> encoder = open_stream_encoder(request.output, options);
-  if (is_stream_file(request.input)) {
+  if (request.out_of_core) {
+    OutOfCoreOptions ooc;
+    ooc.keep_order = true;
+    ooc.measure_before = false;
+    ooc.stream_metrics = false;
+    ooc.memory_bytes = parse_memory_size(request.memory);
+    ooc.temp_dir = request.temp_dir;
+    if (progress.enabled())
+      ooc.progress = [&progress](const OutOfCoreProgress& p) { progress.update(p.phase, p.done, p.total); };
+    print_warnings(reorder_out_of_core(request.input, *encoder, kStreamCoderName, ooc).warnings);
+  } else if (is_stream_file(request.input)) {
     HeaderProbe probe;
     try {
       read_stream(request.input, probe);

@@ -16,6 +16,11 @@ struct StreamEncodeRequest {
   unsigned bits = 12;
   bool json = false;
   ProgressOptions progress;
+  // --out-of-core: the file's own face order through core/reorder's out-of-core passes
+  // (temporary files, memory bounded by `memory` plus the coder's stream width) instead of the
+  // two in-core reading passes (which hold the positions: 24 bytes per vertex).
+  bool out_of_core = false;
+  std::string memory = "256M", temp_dir;
 };
 int encode_streaming(const StreamEncodeRequest& request);
 
@@ -27,6 +32,9 @@ int decode_streaming(const std::string& input, const std::string& output, const 
 
 // What an encoder coded, as `encode --coder stream --json` reports it (also under "coded" in
 // `reorder ... OUT.pss --json`); `seconds` is the time the encoding ran.
+// "the streaming coder (.pss)": how warnings about what it cannot store name it.
+inline constexpr const char* kStreamCoderName = "the streaming coder (.pss)";
+
 nlohmann::ordered_json stream_code_json(const StreamCodeStats& stats, unsigned bits, double seconds);
 // The same in one line: "N vertices, F faces, connectivity C bpv, geometry G bpv (B bits), ...".
 std::string stream_code_text(const StreamCodeStats& stats, unsigned bits);

@@ -602,14 +602,16 @@ OutOfCoreReport reorder_out_of_core(const std::string& input, StreamSink& output
 
   Pipeline pipeline(dir, collector, sort_memory, phases);
   SortedRecords<FaceRank, ByF> ranks;
-  if (curve) {
+  if (options.keep_order) {
+    by_vertex = {};
+  } else if (curve) {
     ranks = pipeline.spatial_ranks(by_vertex, *curve, options.axis);
     by_vertex = {};  // its memory and files are not needed any more
   } else {
     by_vertex = {};
     ranks = pipeline.breadth_first_ranks(options.seed, options.seed_face, options.memory_bytes);
   }
-  if (options.measure_before) {
+  if (options.measure_before && !options.keep_order) {
     Measurement before(options.stream_metrics, options.cache_size);
     StreamTee tee(before.sinks());
     pipeline.stream(nullptr, tee, "input order: ");
@@ -619,7 +621,7 @@ OutOfCoreReport reorder_out_of_core(const std::string& input, StreamSink& output
   std::vector<StreamSink*> sinks = after.sinks();
   sinks.insert(sinks.begin(), &output);
   StreamTee tee(std::move(sinks));
-  pipeline.stream(&ranks, tee);
+  pipeline.stream(options.keep_order ? nullptr : &ranks, tee);
   report.after = after.quality(options.cache_size);
   report.temp_bytes_written = dir.bytes_written;
   report.sort_runs = dir.runs;

@@ -308,6 +308,9 @@ struct OutOfCoreOptions {
   bool stream_metrics = true;
   std::uint32_t cache_size = kDefaultCacheSize;
   std::function<void(const OutOfCoreProgress&)> progress;  // may be empty
+  // Keep the input's face order (`method` is then ignored, `before` not measured): the compact
+  // pre-order stream of the file as it is, as stream_indexed_mesh writes it, out of core.
+  bool keep_order = false;
 };
 
 // One phase's wall time, in the order they ran.

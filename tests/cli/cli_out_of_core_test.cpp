@@ -111,6 +111,22 @@ TEST_F(CliOutOfCore, BitsDefaultTo16AndBelongToPssOutputsOnly) {
     EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
 }
 
+// encode --coder stream --out-of-core runs the same passes with the file's own face order: the
+// file the in-core two-pass interleaving codes, byte for byte.
+TEST_F(CliOutOfCore, EncodeOutOfCoreKeepsTheFileOrderAndCodesTheSameBytes) {
+  const std::string in_core = dir_.path("in.pss"), ooc = dir_.path("ooc.pss");
+  ASSERT_EQ(run_polystream({"encode", mesh_, in_core, "--coder", "stream", "--bits", "14"}).exit_code, 0);
+  const CommandResult coded = run_polystream({"encode", mesh_, ooc, "--coder", "stream", "--bits", "14", "--out-of-core",
+                                              "--memory", "1M", "--temp-dir", temp_, "--json"});
+  ASSERT_EQ(coded.exit_code, 0) << coded.err;
+  EXPECT_EQ(nlohmann::json::parse(coded.out)["faces"], 3000);
+  EXPECT_EQ(read_file(ooc), read_file(in_core));
+  EXPECT_TRUE(std::filesystem::is_empty(temp_));
+  const CommandResult degree = run_polystream({"encode", mesh_, dir_.path("x.psc"), "--out-of-core"});
+  EXPECT_EQ(degree.exit_code, 1);
+  EXPECT_NE(degree.err.find("--out-of-core: only with --coder stream"), std::string::npos) << degree.err;
+}
+
 // Counts the occurrences of `needle` in `text`.
 std::size_t count(const std::string& text, const std::string& needle) {
   std::size_t n = 0;
