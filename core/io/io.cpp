@@ -117,19 +117,23 @@ MeshFormat detect_format(std::string_view bytes, std::string_view path) {
               "known extension (.obj .smf .off .ply .stl)");
 }
 
-ReadResult read_mesh_bytes(std::string_view bytes, std::string_view name, MeshFormat format, MeshSink& sink) {
+namespace {
+
+// `releaser`, when given, drops a mapped file's pages behind the OBJ/SMF/PLY readers.
+ReadResult read_bytes(std::string_view bytes, std::string_view name, MeshFormat format, MeshSink& sink,
+                      PageReleaser* releaser) {
   const std::string source(name);
   ReadResult result{format, {}};
   switch (format) {
-    case MeshFormat::obj: result.warnings = io::read_obj(bytes, source, sink); break;
-    case MeshFormat::smf: result.warnings = io::read_smf(bytes, source, sink); break;
+    case MeshFormat::obj: result.warnings = io::read_obj(bytes, source, sink, releaser); break;
+    case MeshFormat::smf: result.warnings = io::read_smf(bytes, source, sink, releaser); break;
     case MeshFormat::off: result.warnings = io::read_off(bytes, source, sink); break;
     case MeshFormat::ply_ascii:
     case MeshFormat::ply_binary_le:
     case MeshFormat::ply_binary_be:
       // The header decides the encoding; report the one actually read.
       result.format = sniff_ply(bytes).value_or(format);
-      result.warnings = io::read_ply(bytes, source, sink);
+      result.warnings = io::read_ply(bytes, source, sink, releaser);
       break;
     case MeshFormat::stl_ascii:
     case MeshFormat::stl_binary: {
@@ -143,9 +147,18 @@ ReadResult read_mesh_bytes(std::string_view bytes, std::string_view name, MeshFo
   return result;
 }
 
+}  // namespace
+
+ReadResult read_mesh_bytes(std::string_view bytes, std::string_view name, MeshFormat format, MeshSink& sink) {
+  return read_bytes(bytes, name, format, sink, nullptr);
+}
+
 ReadResult read_mesh(const std::string& path, MeshSink& sink) {
   const InputBytes input = InputBytes::open_file(path);
-  return read_mesh_bytes(input.bytes(), path, detect_format(input.bytes(), path), sink);
+  // A file read once from front to back: its pages leave memory behind the reader, so a file
+  // larger than memory can be streamed (out-of-core reorder, the streaming coder).
+  PageReleaser releaser(&input);
+  return read_bytes(input.bytes(), path, detect_format(input.bytes(), path), sink, &releaser);
 }
 
 LoadedMesh load_mesh(const std::string& path) {

@@ -109,8 +109,8 @@ struct Declared {
 
 class ObjParser {
  public:
-  ObjParser(std::string_view bytes, const std::string& name, MeshSink& sink, Dialect dialect)
-      : cursor_(bytes, name), name_(name), sink_(sink), dialect_(dialect), warnings_(sink) {}
+  ObjParser(std::string_view bytes, const std::string& name, MeshSink& sink, Dialect dialect, PageReleaser* releaser)
+      : cursor_(bytes, name), name_(name), sink_(sink), dialect_(dialect), warnings_(sink), releaser_(releaser) {}
 
   std::vector<std::string> run() {
     prescan();
@@ -143,6 +143,7 @@ class ObjParser {
   // The next statement: a line, joined with the following ones while it ends in '\'. Comment
   // lines never continue, so a comment ending in '\' cannot swallow the next statement.
   bool next_statement(std::string_view& statement) {
+    if (releaser_ != nullptr) releaser_->reached(cursor_.offset());
     std::string_view line;
     if (!cursor_.next_line(line)) return false;
     line_ = cursor_.line_number();
@@ -582,6 +583,7 @@ class ObjParser {
   MeshSink& sink_;
   const Dialect dialect_;
   Warnings warnings_;
+  PageReleaser* releaser_;  // may be null
 
   std::uint64_t line_ = 0;  // first line of the statement being read
   std::string joined_;      // a statement continued over several lines
@@ -608,12 +610,14 @@ class ObjParser {
 
 }  // namespace
 
-std::vector<std::string> read_obj(std::string_view bytes, const std::string& name, MeshSink& sink) {
-  return ObjParser(bytes, name, sink, Dialect::obj).run();
+std::vector<std::string> read_obj(std::string_view bytes, const std::string& name, MeshSink& sink,
+                                  PageReleaser* releaser) {
+  return ObjParser(bytes, name, sink, Dialect::obj, releaser).run();
 }
 
-std::vector<std::string> read_smf(std::string_view bytes, const std::string& name, MeshSink& sink) {
-  return ObjParser(bytes, name, sink, Dialect::smf).run();
+std::vector<std::string> read_smf(std::string_view bytes, const std::string& name, MeshSink& sink,
+                                  PageReleaser* releaser) {
+  return ObjParser(bytes, name, sink, Dialect::smf, releaser).run();
 }
 
 }  // namespace ps::io

@@ -40,6 +40,10 @@ struct ElementPlan {
 template <typename Values>
 inline constexpr bool kIsBinary = !std::is_same_v<Values, AsciiValues>;
 
+// Element loops tell their Values how far they got once per this many instances (+1): often
+// enough for the PageReleaser's 64 MiB steps, rare enough to cost nothing.
+inline constexpr std::uint64_t kReleaseEvery = 4095;
+
 // Reads a list's count and values, appending both (the flattening of VertexRecord).
 template <typename Values>
 void read_list(Values& in, const Property& property, std::vector<double>& out) {
@@ -87,6 +91,7 @@ void read_fixed_vertices(BinaryValues<kSwap>& in, const ElementPlan& plan, MeshS
       element.properties[1].type == ScalarType::float32 && element.properties[2].type == ScalarType::float32;
   if (plain_xyz) {
     for (std::uint64_t i = 0; i < element.count; ++i, at += 12) {
+      if ((i & kReleaseEvery) == 0) in.release_before(static_cast<std::uint64_t>(at - in.data()));
       float xyz[3];
       std::memcpy(xyz, at, sizeof xyz);
       record.position = {xyz[0], xyz[1], xyz[2]};
@@ -96,6 +101,7 @@ void read_fixed_vertices(BinaryValues<kSwap>& in, const ElementPlan& plan, MeshS
     std::vector<double> properties;
     properties.reserve(element.properties.size());
     for (std::uint64_t i = 0; i < element.count; ++i) {
+      if ((i & kReleaseEvery) == 0) in.release_before(static_cast<std::uint64_t>(at - in.data()));
       properties.clear();
       const char* value = at;
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
@@ -150,6 +156,7 @@ inline void read_plain_faces(BinaryValues<false>& in, const ElementPlan& plan, s
   FaceRecord record;
   // Indices compare as unsigned: a negative int is a huge uint and so out of range too.
   for (std::uint64_t f = 0; f < element.count; ++f) {
+    if ((f & kReleaseEvery) == 0) in.release_before(static_cast<std::uint64_t>(at - in.data()));
     const std::size_t available = static_cast<std::size_t>(end - at);
     const std::uint32_t degree = available > 0 ? static_cast<std::uint8_t>(*at) : 0;
     bool ok = available > 0 && degree >= 3 && available - 1 >= std::size_t{degree} * 4;
@@ -181,6 +188,7 @@ void read_vertices(Values& in, const ElementPlan& plan, MeshSink& sink) {
   std::vector<double> properties;
   VertexRecord record;
   for (std::uint64_t i = 0; i < element.count; ++i) {
+    if ((i & kReleaseEvery) == 0) in.release_before(in.position());
     in.begin_instance(element, i);
     properties.clear();
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
@@ -213,6 +221,7 @@ void read_faces(Values& in, const ElementPlan& plan, std::uint32_t vertex_count,
   std::vector<double> properties;
   FaceRecord record;
   for (std::uint64_t f = 0; f < element.count; ++f) {
+    if ((f & kReleaseEvery) == 0) in.release_before(in.position());
     in.begin_instance(element, f);
     properties.clear();
     for (std::size_t p = 0; p < element.properties.size(); ++p) {

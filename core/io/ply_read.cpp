@@ -282,22 +282,26 @@ void read_body(Values& in, Layout& layout, MeshSink& sink) {
 
 }  // namespace
 
-std::vector<std::string> read_ply(std::string_view bytes, const std::string& name, MeshSink& sink) {
+std::vector<std::string> read_ply(std::string_view bytes, const std::string& name, MeshSink& sink,
+                                  PageReleaser* releaser) {
   Layout layout;
   plan_layout(layout, bytes, name);
   switch (layout.header.encoding) {
     case Encoding::ascii: {
       AsciiValues in(bytes, layout.header.data_offset, layout.header.line_count, name);
+      in.set_releaser(releaser);
       read_body(in, layout, sink);
       break;
     }
     case Encoding::binary_little_endian: {
       BinaryValues<false> in(bytes, layout.header.data_offset, name);
+      in.set_releaser(releaser);
       read_body(in, layout, sink);
       break;
     }
     case Encoding::binary_big_endian: {
       BinaryValues<true> in(bytes, layout.header.data_offset, name);
+      in.set_releaser(releaser);
       read_body(in, layout, sink);
       break;
     }

@@ -78,6 +78,12 @@ class BinaryValues {
   // Advances to `position` (a fast path read the bytes in between itself).
   void advance_to(std::uint64_t position) { position_ = position; }
 
+  // The element readers call this as they go: the bytes before `offset` are done with.
+  void set_releaser(PageReleaser* releaser) { releaser_ = releaser; }
+  void release_before(std::uint64_t offset) {
+    if (releaser_ != nullptr) releaser_->reached(offset);
+  }
+
  private:
   const char* take(std::size_t n, const Property& property) {
     if (n > remaining())
@@ -98,6 +104,7 @@ class BinaryValues {
   const std::string& name_;
   const Element* element_ = nullptr;
   std::uint64_t index_ = 0;
+  PageReleaser* releaser_ = nullptr;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -125,6 +132,11 @@ class AsciiValues {
   }
   std::uint64_t position() const { return start_ + base_ + cursor_.offset(); }
   std::uint64_t remaining() const { return cursor_.remaining(); }
+  // As BinaryValues: the bytes before `offset` are done with.
+  void set_releaser(PageReleaser* releaser) { releaser_ = releaser; }
+  void release_before(std::uint64_t offset) {
+    if (releaser_ != nullptr) releaser_->reached(offset);
+  }
   // The 1-based line number in the file of the line last read.
   std::uint64_t line() const { return lines_before_ + line_base_ + cursor_.line_number(); }
   const std::string& name() const { return name_; }
@@ -246,6 +258,7 @@ class AsciiValues {
   FieldReader fields_{std::string_view()};
   const Element* element_ = nullptr;
   std::uint64_t index_ = 0;
+  PageReleaser* releaser_ = nullptr;
 };
 
 }  // namespace ps::io::ply
