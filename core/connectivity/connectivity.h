@@ -75,6 +75,11 @@ struct ConnectivityOptions {
   };
   ConnectivityCoder coder = ConnectivityCoder::degree;  // the best rates on every shared mesh
   Focus focus = Focus::zero_or_one_slot;
+  // Degree coder only: holes stop boundary growth (the section 4.9 hindsight) instead of being
+  // included as marked large faces (4.1), so the vertices around a hole enter through real
+  // faces. The stream records it (a header extension written only when the mesh has holes),
+  // so decoding needs no option; without holes the stream is the same either way.
+  bool seal_holes = false;
   bool keep_order = false;
   Positions positions = Positions::automatic;
   GeometryOptions geometry;  // quantized to 12 bits unless lossless

@@ -37,6 +37,18 @@
 // faces (4.1): a polygon/hole symbol in its own two-symbol context, and the hole's degree in
 // the large-degree context.
 //
+// Sealed holes (option, the section 4.9 hindsight: "marking boundary edges that are adjacent
+// to a hole and stopping the growth of the boundary there, as in (Gumhold and Strasser,
+// 1998)"). When the face at the focus is a hole only its hole flag is coded: the machine marks
+// the widened focus's edges as hole edges (sealed nodes: their outgoing edge), takes them out of
+// the focus lists and moves the focus to the nearest list member, else forward to the first
+// unsealed node. The hole stays unprocessed; its vertices enter through the real faces around
+// it (so geometry prediction sees them next to decoded polygons), and it is coded as the
+// implied last face of the boundary that wraps it in the end. A sealed node's edge can only
+// belong to the hole, so it leaves the boundary with the hole; a node that becomes the node
+// before a face's gap gets a new outgoing edge and is unsealed. When the active boundary has
+// no unsealed edge outside the hole's chain, the hole is included as a marked large face.
+//
 // Moving the focus (section 4.4). After a face the focus is its exit: the node just before its
 // last edge (so the next face is the neighbour across that edge). Then, depending on Focus:
 //   current           stay (the original Touma-Gotsman traversal);
@@ -163,6 +175,9 @@ class Machine {
   // kept with a trace or when asked for (statistics).
   Machine(Focus focus, TraceObserver* trace, std::span<const std::uint32_t> trace_vertices = {},
           bool keep_labels = false);
+  // Holes stop boundary growth (the section 4.9 hindsight; see "Sealed holes" above).
+  void set_seal_holes(bool seal) { seal_holes_ = seal; }
+  bool seal_holes() const { return seal_holes_; }
 
   Focus focus_strategy() const { return focus_; }
 
@@ -181,6 +196,17 @@ class Machine {
 
   // --- one face -------------------------------------------------------------------------
   Chain widen() const;
+  // The chain's cell is a hole (seal_holes only): marks its edges as hole edges, takes their
+  // nodes out of the focus lists and moves the focus to an unmarked edge. Returns false, and
+  // changes nothing, when the active boundary has no unmarked edge outside the chain: the hole
+  // is then included as a marked large face.
+  bool seal(const Chain& chain);
+  // The hole flag's context in sealed streams: the widened focus next to a sealed edge (hole
+  // edges come in runs), or, for a boundary's last face, its focus edge sealed.
+  bool near_sealed(const Chain& chain) const {
+    return nodes_[nodes_[chain.start].prev].sealed || nodes_[chain.end].sealed;
+  }
+  bool focus_sealed() const { return nodes_[focus()].sealed; }
   void begin_face(const Chain& chain, std::uint32_t degree, bool hole, std::uint32_t trace_face);
   std::uint32_t remaining() const { return remaining_; }   // free vertices still to come
   std::uint32_t current() const { return current_; }       // node before the face's gap
@@ -227,6 +253,7 @@ class Machine {
     std::uint32_t mark = 0;  // scratch
     bool in_list[2] = {false, false};
     bool alive = false;
+    bool sealed = false;  // the outgoing boundary edge is a known hole edge (seal_holes)
     std::uint64_t stamp[2] = {0, 0};  // breadth_first ordering keys
   };
   static_assert(sizeof(Node) == 64, "one node per cache line (the small fields are packed before the stamps)");
@@ -264,6 +291,7 @@ class Machine {
   Target walk_merge(std::uint32_t stack_position, std::uint32_t node, std::uint32_t k, std::uint32_t offset,
                     bool by_node);
   void move_focus();
+  void unseal(std::uint32_t node) { nodes_[node].sealed = false; }
   void pop_or_end();
   void run_backwards(Joined& joined);
 
@@ -283,6 +311,7 @@ class Machine {
   void report_state(std::uint32_t gate);
 
   Focus focus_;
+  bool seal_holes_ = false;
   TraceObserver* trace_;
   std::span<const std::uint32_t> trace_vertices_;
   std::vector<Node> nodes_;
@@ -322,6 +351,7 @@ struct Symbol {
   Kind kind = Kind::vertex;
   bool hole = false;           // face: a hole
   bool implicit = false;       // face: the last face of a boundary (only the hole flag is coded)
+  bool near_hole = false;      // face, sealed streams: the hole flag's context (Machine::near_sealed)
   std::uint8_t op = 0;         // op: 0 add, 1 split, 2 merge
   std::int8_t context = 0;     // vertex, face: context
   std::uint32_t value = 0;     // vertex, face: degree; split: offset; merge: offset
@@ -339,9 +369,10 @@ struct Header {
   std::uint32_t vertex_mode = 0;  // the most frequent of those entries
   std::uint32_t face_mode = 0;    // the most frequent face entry (revision 1; 0 before)
   bool holes = false, splits = false, merges = false;
+  bool seal_holes = false;  // holes stop boundary growth (written only when holes occur)
   Focus focus = Focus::zero_or_one;
   std::uint32_t components = 0;
-  static Header of(std::span<const Symbol> symbols, Focus focus, std::uint32_t components);
+  static Header of(std::span<const Symbol> symbols, Focus focus, std::uint32_t components, bool seal_holes = false);
 };
 
 class Models;  // degree_models.cpp
@@ -357,7 +388,7 @@ class SymbolCoder {
   void encode(RangeEncoder& encoder, const Symbol& symbol);
   // Decoding: each returns the value; throws Inconsistent when nothing can be decoded.
   std::uint32_t decode_vertex(RangeDecoder& decoder, int context);
-  bool decode_hole(RangeDecoder& decoder);
+  bool decode_hole(RangeDecoder& decoder, bool near_hole = false);
   std::uint32_t decode_face(RangeDecoder& decoder, int context, std::uint32_t width, bool hole);
   std::uint8_t decode_op(RangeDecoder& decoder, std::uint32_t stack_size);
 
@@ -383,7 +414,8 @@ struct Encoded {
   std::uint32_t components = 0, holes = 0, splits = 0, merges = 0;
   std::vector<std::string> step_labels;
 };
-Encoded encode(const SurfaceComplex& complex, Focus focus, TraceObserver* trace = nullptr, Numbering numbering = {});
+Encoded encode(const SurfaceComplex& complex, Focus focus, TraceObserver* trace = nullptr, Numbering numbering = {},
+               bool seal_holes = false);
 
 // Trace step layouts (TraceStep::values), then pairs (boundary element, slots) for every node
 // whose slot count was set in the step:
@@ -419,7 +451,8 @@ namespace ps::connectivity {
 // The degree coder's traversal section (degree_section.cpp), as mesh_coding.cpp dispatches it.
 // corners: the mesh's corner count, as the container records it (it bounds every degree).
 EncodedTraversal encode_degree(RangeEncoder& encoder, const SurfaceComplex& complex, degree::Focus focus,
-                               std::uint64_t corners, bool trace, TraversalNumbering numbering, std::uint8_t revision);
+                               std::uint64_t corners, bool trace, TraversalNumbering numbering, std::uint8_t revision,
+                               bool seal_holes = false);
 DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& limits, const StreamPlace& place,
                                bool trace, std::uint8_t revision);
 }  // namespace ps::connectivity

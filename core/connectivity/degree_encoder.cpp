@@ -16,8 +16,9 @@ namespace {
 
 class Encoder {
  public:
-  Encoder(const SurfaceComplex& complex, Focus focus, TraceObserver* trace, Numbering numbering)
+  Encoder(const SurfaceComplex& complex, Focus focus, TraceObserver* trace, Numbering numbering, bool seal_holes)
       : m_(complex), trace_(trace), numbering_(numbering), machine_(focus, trace, numbering.vertices, true) {
+    machine_.set_seal_holes(seal_holes);
     const std::uint32_t halfedges = m_.halfedge_count();
     prev_.assign(halfedges, kNone);
     for (std::uint32_t h = 0; h < halfedges; ++h) prev_[m_.next[h]] = h;
@@ -99,6 +100,7 @@ class Encoder {
     s.kind = Symbol::Kind::face;
     s.implicit = true;
     s.hole = m_.is_hole(cell);
+    s.near_hole = machine_.focus_sealed();
     s.value = m_.cell_size[cell];
     symbol(s);
     if (s.hole) ++out_.holes;
@@ -119,6 +121,18 @@ class Encoder {
     if (done_[cell]) broken("the face at the focus is processed");
     const std::uint32_t degree = m_.cell_size[cell];
     const bool hole = m_.is_hole(cell);
+    const bool near_hole = machine_.near_sealed(chain);
+    if (hole && machine_.seal_holes() && machine_.seal(chain)) {
+      // Only the hole flag: the hole's edges stay on the boundary, marked.
+      Symbol s;
+      s.kind = Symbol::Kind::face;
+      s.hole = true;
+      s.implicit = true;
+      s.near_hole = near_hole;
+      s.value = degree;
+      symbol(s);
+      return;
+    }
     // The chain's half-edges are the face's; they leave the boundary.
     for (std::uint32_t node = chain.start; node != chain.end; node = machine_.next(node)) {
       if (m_.cell[out(node)] != cell) broken("widened focus along more than one cell");
@@ -128,6 +142,7 @@ class Encoder {
     Symbol s;
     s.kind = Symbol::Kind::face;
     s.hole = hole;
+    s.near_hole = near_hole;
     s.value = degree;
     s.width = chain.width;
     s.context = static_cast<std::int8_t>(chain.context);
@@ -228,8 +243,8 @@ class Encoder {
 
 }  // namespace
 
-Encoded encode(const SurfaceComplex& complex, Focus focus, TraceObserver* trace, Numbering numbering) {
-  return Encoder(complex, focus, trace, numbering).run();
+Encoded encode(const SurfaceComplex& complex, Focus focus, TraceObserver* trace, Numbering numbering, bool seal_holes) {
+  return Encoder(complex, focus, trace, numbering, seal_holes).run();
 }
 
 }  // namespace ps::connectivity::degree

@@ -135,7 +135,7 @@ void Machine::set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap
   n.slots = slots;
   if (trace_) trace_slot(node);
   for (int l = 0; l < 2; ++l) {
-    if (!uses_list(l) || n.in_list[l] || !qualifies(l, slots)) continue;
+    if (!uses_list(l) || n.in_list[l] || n.sealed || !qualifies(l, slots)) continue;
     if (focus_ == Focus::breadth_first) {
       ordered_insert(l, n.boundary, node);
     } else {
@@ -342,7 +342,7 @@ void Machine::move_focus() {
       }
       return;
     case Focus::breadth_first:
-      b.focus = nearest(b.members[0] > 0 ? 0 : 1);
+      if (b.members[0] > 0 || b.members[1] > 0) b.focus = nearest(b.members[0] > 0 ? 0 : 1);  // none: all sealed
       return;
   }
 }
@@ -430,10 +430,29 @@ void Machine::begin_face(const Chain& chain, std::uint32_t degree, bool hole, st
   current_ = chain.start;
   gap_end_ = chain.end;
   b.focus = current_;
+  unseal(chain.start);  // its outgoing edge is now the face's gap
   set_slots(chain.start, nodes_[chain.start].slots - 1, true);
   set_slots(chain.end, nodes_[chain.end].slots - 1, false);
   pending_events_ = chain.width > 2 ? boundary_event::shrink : 0;
   emit(hole ? 'H' : 'F', degree, hole ? kNoTraceId : trace_face, current_);
+}
+
+bool Machine::seal(const Chain& chain) {
+  Boundary& b = boundaries_[active_];
+  // The first unsealed node after the chain, going forward (nodes from chain.end on).
+  std::uint32_t n = chain.end;
+  for (std::uint32_t walked = 0; n != chain.start && nodes_[n].sealed; n = nodes_[n].next)
+    if (++walked > b.nodes) broken("sealed walk does not stop");
+  if (n == chain.start) return false;
+  for (std::uint32_t node = chain.start; node != chain.end; node = nodes_[node].next) {
+    nodes_[node].sealed = true;
+    for (int l = 0; l < 2; ++l) list_remove(l, node);
+  }
+  b.focus = n;
+  move_focus();
+  if (nodes_[b.focus].sealed) broken("focus on a sealed edge");
+  focus_vertex_ = nodes_[b.focus].vertex;
+  return true;
 }
 
 std::uint32_t Machine::add(std::uint32_t vertex, std::uint32_t degree) {
@@ -554,6 +573,7 @@ void Machine::run_backwards(Joined& joined) {
   }
   current_ = c;
   boundaries_[active_].focus = c;
+  unseal(c);  // its outgoing edge is now the face's gap
   set_slots(c, nodes_[c].slots - 1, true);
 }
 
@@ -575,7 +595,10 @@ Joined Machine::split(const Target& t) {
   if (focus_ == Focus::breadth_first) {
     // Time-ordered lists: the walked side's members (and q, when it moves; q's copy, when it
     // goes there) are sorted into the fresh boundary's lists; a copy staying takes q's place.
-    if (joined.ahead != kNoNode && !t.forward) list_insert_after(1, old, q, joined.ahead);
+    if (joined.ahead != kNoNode && !t.forward) {
+      if (nodes_[q].in_list[1]) list_insert_after(1, old, q, joined.ahead);
+      else ordered_insert(1, old, joined.ahead);  // q is sealed: not listed
+    }
     for (int l = 0; l < 2; ++l) {
       std::vector<std::uint32_t> members;
       for (const std::uint32_t n : walked_)
@@ -747,7 +770,10 @@ Joined Machine::merge(const Target& t) {
       boundaries_[other].anchor[l] = kNoNode;
       ordered_rebuild(l, a, all);
     }
-    if (joined.ahead != kNoNode) list_insert_after(1, a, q, joined.ahead);
+    if (joined.ahead != kNoNode) {
+      if (nodes_[q].in_list[1]) list_insert_after(1, a, q, joined.ahead);
+      else ordered_insert(1, a, joined.ahead);  // q is sealed: not listed
+    }
     set_slots(q, s - k, true);
   } else {
     for (int l = 0; l < 2; ++l) {

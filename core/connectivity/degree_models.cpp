@@ -15,6 +15,7 @@ namespace {
 
 constexpr std::uint32_t kFaceEntries = 4;    // 3, 4, 5, escape
 constexpr std::uint32_t kVertexEntries = 9;  // 2 .. 9, escape
+constexpr std::uint32_t kHeaderExtension = 15;  // in the most-frequent-vertex-entry field: extensions follow
 constexpr std::uint32_t kLargeFace = 6;      // the smallest polygon degree behind the escape
 constexpr std::uint32_t kLargeVertex = 10;
 constexpr std::uint32_t kLargeDirect = 4;    // large-degree values coded directly (4 learns fastest on the shared meshes)
@@ -68,6 +69,7 @@ class Models {
     for (auto& context : fast_vertices_) context.fill(fast_bit());
     for (auto& context : fast_faces_) context.fill(skewed_bit());
     fast_hole_ = fast_op_[0] = fast_op_[1] = skewed_bit();
+    fast_near_hole_ = fast_bit();
   }
 
   // Revision 1: a chain of decisions "is it this entry?" over the entries in `order` that are
@@ -158,6 +160,7 @@ class Models {
   std::array<std::array<FastBitModel, kVertexEntries>, 4> fast_vertices_;
   std::array<std::array<FastBitModel, kFaceEntries>, 4> fast_faces_;
   FastBitModel fast_hole_;
+  FastBitModel fast_near_hole_;  // sealed streams: the flag next to a sealed edge
   std::array<FastBitModel, 2> fast_op_;
   std::array<SymbolModel, 4> faces_{SymbolModel(kFaceEntries), SymbolModel(kFaceEntries), SymbolModel(kFaceEntries),
                                     SymbolModel(kFaceEntries)};
@@ -174,10 +177,11 @@ class Models {
   EscapeIntegerModel large_faces_;     // polygons of degree >= 6 and holes
   EscapeIntegerModel large_vertices_;  // vertices of degree >= 10
   BitModel hole_;                      // polygon or hole
+  BitModel near_hole_;                 // sealed streams: the same next to a sealed edge
   SymbolModel op_{3};                  // add, split, merge
 };
 
-Header Header::of(std::span<const Symbol> symbols, Focus focus, std::uint32_t components) {
+Header Header::of(std::span<const Symbol> symbols, Focus focus, std::uint32_t components, bool seal_holes) {
   Header header;
   header.focus = focus;
   header.components = components;
@@ -205,6 +209,7 @@ Header Header::of(std::span<const Symbol> symbols, Focus focus, std::uint32_t co
     if (counts[e] > counts[header.vertex_mode]) header.vertex_mode = e;
   for (std::uint32_t e = 0; e < kFaceEntries; ++e)
     if (face_counts[e] > face_counts[header.face_mode]) header.face_mode = e;
+  header.seal_holes = seal_holes && header.holes;
   return header;
 }
 
@@ -214,7 +219,16 @@ Header Header::of(std::span<const Symbol> symbols, Focus focus, std::uint32_t co
 void write_header(RangeEncoder& encoder, const Header& header, std::uint8_t revision) {
   encoder.encode_bits(header.face_mask, 4);
   encoder.encode_bits(header.vertex_mask, 9);
-  encoder.encode_bits(header.vertex_mode, 4);
+  if (header.seal_holes) {
+    // The extension escape: a most frequent vertex entry no mesh can have, then the entry
+    // and 4 extension bits (bit 0: holes stop boundary growth). Without extensions the
+    // header is what it always was.
+    encoder.encode_bits(kHeaderExtension, 4);
+    encoder.encode_bits(header.vertex_mode, 4);
+    encoder.encode_bits(1, 4);
+  } else {
+    encoder.encode_bits(header.vertex_mode, 4);
+  }
   if (revision >= 1) encoder.encode_bits(header.face_mode, 2);
   encoder.encode_bits(header.holes, 1);
   encoder.encode_bits(header.splits, 1);
@@ -229,6 +243,12 @@ Header read_header(RangeDecoder& decoder, std::uint8_t revision) {
   header.face_mask = decoder.decode_bits(4);
   header.vertex_mask = decoder.decode_bits(9);
   header.vertex_mode = decoder.decode_bits(4);
+  if (header.vertex_mode == kHeaderExtension) {
+    header.vertex_mode = decoder.decode_bits(4);
+    const std::uint32_t extensions = decoder.decode_bits(4);
+    if (extensions != 1) throw Inconsistent{"unknown header extensions"};
+    header.seal_holes = true;
+  }
   if (header.vertex_mode >= kVertexEntries) throw Inconsistent{"most frequent vertex degree out of range"};
   if (revision >= 1) header.face_mode = decoder.decode_bits(2);
   header.holes = decoder.decode_bits(1) != 0;
@@ -237,6 +257,7 @@ Header read_header(RangeDecoder& decoder, std::uint8_t revision) {
   header.focus = static_cast<Focus>(decoder.decode_bits(2));
   EscapeIntegerModel components;
   header.components = components.decode(decoder);
+  if (header.seal_holes && !header.holes) throw Inconsistent{"sealed holes without holes"};
   if (header.components > 0 && header.vertex_mask == 0) throw Inconsistent{"components without vertex degrees"};
   return header;
 }
@@ -266,8 +287,9 @@ void SymbolCoder::encode(RangeEncoder& encoder, const Symbol& s) {
     }
     case Symbol::Kind::face: {
       if (header_.holes) {
-        if (m.per_bit_) m.fast_hole_.encode(encoder, s.hole);
-        else m.hole_.encode(encoder, s.hole);
+        const bool near = header_.seal_holes && s.near_hole;
+        if (m.per_bit_) (near ? m.fast_near_hole_ : m.fast_hole_).encode(encoder, s.hole);
+        else (near ? m.near_hole_ : m.hole_).encode(encoder, s.hole);
       }
       if (s.implicit) return;
       if (s.hole) {
@@ -318,9 +340,12 @@ std::uint32_t SymbolCoder::decode_vertex(RangeDecoder& decoder, int context) {
   return rest + kLargeVertex;
 }
 
-bool SymbolCoder::decode_hole(RangeDecoder& decoder) {
+bool SymbolCoder::decode_hole(RangeDecoder& decoder, bool near_hole) {
   if (!header_.holes) return false;
-  return models_->per_bit_ ? models_->fast_hole_.decode(decoder) : models_->hole_.decode(decoder);
+  Models& m = *models_;
+  const bool near = header_.seal_holes && near_hole;
+  return m.per_bit_ ? (near ? m.fast_near_hole_ : m.fast_hole_).decode(decoder)
+                    : (near ? m.near_hole_ : m.hole_).decode(decoder);
 }
 
 std::uint32_t SymbolCoder::decode_face(RangeDecoder& decoder, int context, std::uint32_t width, bool hole) {

@@ -23,10 +23,12 @@ std::uint32_t rotation_of(const SurfaceComplex& complex, std::uint32_t cell, std
 }  // namespace
 
 EncodedTraversal encode_degree(RangeEncoder& encoder, const SurfaceComplex& complex, Focus focus,
-                               std::uint64_t corners, bool trace, TraversalNumbering numbering, std::uint8_t revision) {
+                               std::uint64_t corners, bool trace, TraversalNumbering numbering, std::uint8_t revision,
+                               bool seal_holes) {
   EncodedTraversal out;
-  Encoded encoded = encode(complex, focus, trace ? &out.trace : nullptr, {numbering.vertices, numbering.faces});
-  const Header header = Header::of(encoded.symbols, focus, encoded.components);
+  Encoded encoded =
+      encode(complex, focus, trace ? &out.trace : nullptr, {numbering.vertices, numbering.faces}, seal_holes);
+  const Header header = Header::of(encoded.symbols, focus, encoded.components, seal_holes);
   const double before = encoder.bits_spent();
   write_header(encoder, header, revision);
   const double after_header = encoder.bits_spent();
@@ -82,6 +84,7 @@ DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& lim
       fail("more components than the mesh has faces");
     const double base = decoder.bits_spent();
     Machine machine(header.focus, trace ? &raw : nullptr);
+    machine.set_seal_holes(header.seal_holes);
     SymbolCoder coder(header, limits.corners, revision);
     // The steps just taken end at this point of the stream (traces only: bits_spent() takes a
     // logarithm, a tenth of the decoding time if done at every step).
@@ -119,7 +122,7 @@ DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& lim
       while (machine.has_active()) {
         if (decoder.overrun()) fail("the stream ends inside a component");
         if (machine.active_slots() == 0) {
-          const bool hole = coder.decode_hole(decoder);
+          const bool hole = coder.decode_hole(decoder, machine.focus_sealed());
           count_face(machine.active_nodes(), hole);
           machine.close_boundary(hole, static_cast<std::uint32_t>(faces));
           mark();
@@ -127,7 +130,8 @@ DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& lim
           continue;
         }
         const Chain chain = machine.widen();
-        const bool hole = coder.decode_hole(decoder);
+        const bool hole = coder.decode_hole(decoder, machine.near_sealed(chain));
+        if (hole && header.seal_holes && machine.seal(chain)) continue;
         const std::uint32_t degree = coder.decode_face(decoder, chain.context, chain.width, hole);
         count_face(degree, hole);
         machine.begin_face(chain, degree, hole, static_cast<std::uint32_t>(faces));

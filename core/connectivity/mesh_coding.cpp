@@ -93,7 +93,7 @@ EncodedTraversal connectivity::encode_traversal(RangeEncoder& encoder, const Sur
     case ConnectivityCoder::edgebreaker: return encode_edgebreaker(encoder, complex, trace, numbering);
     case ConnectivityCoder::degree:
       return encode_degree(encoder, complex, static_cast<degree::Focus>(options.focus), corners, trace, numbering,
-                           options.revision);
+                           options.revision, options.seal_holes);
     default:
       return encode_face_fixer(encoder, complex, options.coder == ConnectivityCoder::face_fixer_decoder_order, trace,
                                numbering, options.coder == ConnectivityCoder::face_fixer_quad_grids, options.revision);

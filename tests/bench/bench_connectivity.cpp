@@ -14,7 +14,13 @@
 // input is read once). Every decode is checked against the input (same polygons up to order)
 // before its time counts. The degree coder runs with each focus strategy: degree (0-or-1
 // slot, the default), degree-0 (0 slot only), degree-bfs (oldest 0 slot, breadth-first),
-// degree-tg (the focus never moves). POLYSTREAM_BENCH_NO_TIMING=1 prints rates only.
+// degree-tg (the focus never moves); degree-sealed and degree-bfs-sealed are degree and
+// degree-bfs with seal_holes (holes stop boundary growth, section 4.9). POLYSTREAM_BENCH_NO_TIMING=1
+// prints rates only.
+//
+// Then, for the meshes with holes, the holes table: connectivity and geometry bits per vertex
+// (12-bit quantization, the default) with holes coded as marked large faces (4.1) and with
+// sealed holes (4.9), for the 0-or-1-slot and the breadth-first focus.
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +28,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/analysis/analysis.h"
 #include "core/common/error.h"
@@ -63,6 +70,7 @@ struct Run {
   const char* name;
   ConnectivityCoder coder;
   ConnectivityOptions::Focus focus = ConnectivityOptions::Focus::zero_or_one_slot;
+  bool seal_holes = false;
 };
 const Run kRuns[] = {
     {"facefixer", ConnectivityCoder::face_fixer},
@@ -73,6 +81,17 @@ const Run kRuns[] = {
     {"degree-0", ConnectivityCoder::degree, ConnectivityOptions::Focus::zero_slot},
     {"degree-bfs", ConnectivityCoder::degree, ConnectivityOptions::Focus::breadth_first},
     {"degree-tg", ConnectivityCoder::degree, ConnectivityOptions::Focus::current},
+    {"degree-sealed", ConnectivityCoder::degree, ConnectivityOptions::Focus::zero_or_one_slot, true},
+    {"degree-bfs-sealed", ConnectivityCoder::degree, ConnectivityOptions::Focus::breadth_first, true},
+};
+
+// One row of the holes table.
+struct HolesRow {
+  std::string mesh;
+  std::uint64_t vertices = 0, holes = 0;
+  const char* focus = "";
+  double connectivity[2] = {0, 0}, geometry[2] = {0, 0};  // [marked, sealed], bits per vertex
+  std::uint64_t splits[2] = {0, 0};
 };
 
 std::string stem(const std::string& path) {
@@ -106,6 +125,7 @@ int main(int argc, char** argv) {
               "dec f/s");
   std::printf("%s\n", std::string(154, '-').c_str());
   int status = 0;
+  std::vector<HolesRow> holes_table;
   for (int a = 1; a < argc; ++a) {
     const std::string path = argv[a];
     IndexedMesh mesh;
@@ -122,6 +142,7 @@ int main(int argc, char** argv) {
       ConnectivityOptions options;
       options.coder = coder;
       options.focus = run.focus;
+      options.seal_holes = run.seal_holes;
       options.geometry.lossless = true;  // exact decode check; bench_geometry measures positions
       ConnectivityStats stats;
       CodedMesh coded;
@@ -163,6 +184,27 @@ int main(int argc, char** argv) {
                         current ? p.current_splits : zero ? p.zero_splits : p.zero_one_splits);
         }
       }
+      if (coder == ConnectivityCoder::degree && stats.holes > 0 && !run.seal_holes &&
+          (run.focus == ConnectivityOptions::Focus::zero_or_one_slot ||
+           run.focus == ConnectivityOptions::Focus::breadth_first)) {
+        HolesRow row;
+        row.mesh = name;
+        row.vertices = stats.vertices;
+        row.holes = stats.holes;
+        row.focus = run.focus == ConnectivityOptions::Focus::breadth_first ? "bfs" : "0-or-1";
+        for (int sealed = 0; sealed < 2; ++sealed) {
+          ConnectivityOptions quantized;
+          quantized.coder = coder;
+          quantized.focus = run.focus;
+          quantized.seal_holes = sealed == 1;  // geometry: 12 bits, the default
+          ConnectivityStats q;
+          const CodedMesh c = encode_mesh(mesh, quantized, nullptr, &q);
+          row.connectivity[sealed] = 8.0 * double(c.connectivity.size()) / double(q.vertices);
+          row.geometry[sealed] = 8.0 * double(c.geometry.stream.size()) / double(q.vertices);
+          row.splits[sealed] = q.label_counts["S"];
+        }
+        holes_table.push_back(row);
+      }
       const long genus = long(stats.handles);
       std::printf("%-22s %7llu %7llu %3llu %3llu %3ld %4llu | %-17s %6.3f %6.3f %6.3f %6s %6s %6s | %9.0f %9.0f\n",
                   name.c_str(), (unsigned long long)stats.vertices, (unsigned long long)stats.faces,
@@ -173,6 +215,17 @@ int main(int argc, char** argv) {
                   timing ? double(stats.faces) / decode_seconds : 0.0);
       std::fflush(stdout);
     }
+  }
+  if (!holes_table.empty()) {
+    std::printf("\nholes: bits per vertex, marked large faces (4.1) against sealed holes (4.9), geometry at 12 bits\n");
+    std::printf("%-14s %7s %5s %-6s | %8s %8s %6s | %8s %8s %6s | %7s %7s | %8s %8s\n", "mesh", "verts", "holes", "focus",
+                "conn", "sealed", "diff", "geom", "sealed", "diff", "splits", "sealed", "total", "sealed");
+    for (const HolesRow& r : holes_table)
+      std::printf("%-14s %7llu %5llu %-6s | %8.3f %8.3f %+6.3f | %8.3f %8.3f %+6.3f | %7llu %7llu | %8.3f %8.3f\n",
+                  r.mesh.c_str(), (unsigned long long)r.vertices, (unsigned long long)r.holes, r.focus,
+                  r.connectivity[0], r.connectivity[1], r.connectivity[1] - r.connectivity[0], r.geometry[0],
+                  r.geometry[1], r.geometry[1] - r.geometry[0], (unsigned long long)r.splits[0],
+                  (unsigned long long)r.splits[1], r.connectivity[0] + r.geometry[0], r.connectivity[1] + r.geometry[1]);
   }
   return status;
 }

@@ -18,6 +18,7 @@
 #include "core/common/error.h"
 #include "core/connectivity/connectivity.h"
 #include "core/connectivity/degree_coder.h"
+#include "core/generate/generate.h"
 #include "core/trace/trace.h"
 #include "tests/core/connectivity_fixtures.h"
 #include "tests/core/connectivity_test_support.h"
@@ -42,8 +43,9 @@ std::string focus_name(Focus focus) {
   return "?";
 }
 
-ConnectivityOptions degree_options(Focus focus, bool keep_order = false) {
+ConnectivityOptions degree_options(Focus focus, bool keep_order = false, bool seal_holes = false) {
   ConnectivityOptions options;
+  options.seal_holes = seal_holes;
   options.coder = ConnectivityCoder::degree;
   options.focus = focus;
   options.keep_order = keep_order;
@@ -564,6 +566,102 @@ TEST(DegreeCoder, GoldenFilesDecodeAndReencodeByteForByte) {
       const MeshComparison comparison = compare_meshes(mesh, decoded, keep_order ? CompareOptions{} : up_to_order());
       EXPECT_TRUE(comparison.equal) << comparison.first_difference;
     }
+  }
+}
+
+
+// --- sealed holes (section 4.9 hindsight) ---------------------------------------------------
+
+IndexedMesh generated_holes(std::uint64_t faces, std::uint32_t holes, std::uint64_t seed) {
+  MeshBuilder builder;
+  GenerateOptions options;
+  options.faces = faces;
+  options.holes = holes;
+  options.seed = seed;
+  generate(Shape::holes, options, builder);
+  return builder.take();
+}
+
+std::vector<std::pair<std::string, IndexedMesh>> holed_fixtures() {
+  auto all = all_fixtures();
+  all.emplace_back("golden mesh", golden_mesh());
+  all.emplace_back("grid with touching holes", coding_fixtures::grid_with_holes(7, 6, {{1, 1}, {2, 2}, {4, 1}, {5, 4}}));
+  for (std::uint64_t seed = 0; seed < 3; ++seed)
+    all.emplace_back("generated holes " + std::to_string(seed), generated_holes(600, 2 + std::uint32_t(seed) * 3, seed));
+  return all;
+}
+
+TEST(DegreeCoder, SealedHolesRoundTripExactlyWithEveryFocus) {
+  for (const Focus focus : kFoci) {
+    for (const auto& [name, mesh] : holed_fixtures()) {
+      SCOPED_TRACE(focus_name(focus) + ": " + name);
+      const CodedMesh coded = encode_mesh(mesh, degree_options(focus, false, true));
+      const CodedMesh reread = read_coded_mesh(write_coded_mesh(coded), "s.pscm");
+      ASSERT_EQ(reread, coded);
+      const MeshComparison comparison = compare_meshes(mesh, decode_mesh(reread, "s.pscm"), up_to_order());
+      EXPECT_TRUE(comparison.equal) << comparison.first_difference;
+      const IndexedMesh ordered = decode_mesh(encode_mesh(mesh, degree_options(focus, true, true)));
+      EXPECT_EQ(ordered.positions, mesh.positions);
+      EXPECT_EQ(ordered.face_offsets, mesh.face_offsets);
+      EXPECT_EQ(ordered.face_vertices, mesh.face_vertices);
+    }
+  }
+}
+
+// The option only changes streams of meshes with holes; with holes every hole ends as the
+// implied last face of the boundary around it, none is included through its vertices.
+TEST(DegreeCoder, SealedHolesChangeOnlyMeshesWithHolesAndCloseEveryHoleLast) {
+  auto manifold = coding_fixtures::manifold_fixtures();
+  for (std::uint64_t seed = 0; seed < 3; ++seed)
+    manifold.emplace_back("generated holes " + std::to_string(seed), generated_holes(600, 2 + std::uint32_t(seed) * 3, seed));
+  for (const auto& [name, mesh] : manifold) {
+    SCOPED_TRACE(name);
+    const connectivity::SurfaceComplex complex = complex_of(mesh);
+    const degree::Encoded marked = degree::encode(complex, degree::Focus::zero_or_one);
+    const degree::Encoded sealed = degree::encode(complex, degree::Focus::zero_or_one, nullptr, {}, true);
+    EXPECT_EQ(sealed.holes, complex.hole_count());
+    const auto bytes = [&](bool seal) { return write_coded_mesh(encode_mesh(mesh, degree_options(Focus::zero_or_one_slot, false, seal))); };
+    if (complex.hole_count() == 0) {
+      EXPECT_EQ(bytes(true), bytes(false));
+      continue;
+    }
+    EXPECT_NE(bytes(true), bytes(false));
+    std::size_t included = 0, sealed_flags = 0;
+    for (const degree::Symbol& s : sealed.symbols) {
+      if (s.kind != degree::Symbol::Kind::face || !s.hole) continue;
+      included += !s.implicit;
+      sealed_flags += s.implicit;
+    }
+    std::size_t marked_included = 0;
+    for (const degree::Symbol& s : marked.symbols)
+      marked_included += s.kind == degree::Symbol::Kind::face && s.hole && !s.implicit;
+    EXPECT_LE(included, marked_included);
+    EXPECT_GE(sealed_flags, complex.hole_count() - included);
+  }
+  // A sphere with holes: every hole is sealed, none is included as a face.
+  const connectivity::SurfaceComplex complex = complex_of(generated_holes(2000, 5, 1));
+  std::size_t included = 0;
+  for (const degree::Symbol& s : degree::encode(complex, degree::Focus::zero_or_one, nullptr, {}, true).symbols)
+    included += s.kind == degree::Symbol::Kind::face && s.hole && !s.implicit;
+  EXPECT_EQ(complex.hole_count(), 5u);
+  EXPECT_EQ(included, 0u);
+}
+
+TEST(DegreeCoder, SealedHolesGoldenFilesDecodeAndReencodeByteForByte) {
+  const IndexedMesh mesh = golden_mesh();
+  const bool regenerate = std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr;
+  for (const Focus focus : {Focus::zero_or_one_slot, Focus::breadth_first}) {
+    const std::string path =
+        std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_r1_degree-" + focus_name(focus) + "_sealed.pscm";
+    SCOPED_TRACE(path);
+    const std::vector<std::uint8_t> encoded = write_coded_mesh(encode_mesh(mesh, degree_options(focus, false, true)));
+    if (regenerate)
+      std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
+    const std::vector<std::uint8_t> golden = read_bytes(path);
+    ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
+    EXPECT_EQ(encoded, golden) << "the bitstream changed: bump the version or keep decoding the old one";
+    const MeshComparison comparison = compare_meshes(mesh, decode_mesh(read_coded_mesh(golden, path), path), up_to_order());
+    EXPECT_TRUE(comparison.equal) << comparison.first_difference;
   }
 }
 
