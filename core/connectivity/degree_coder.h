@@ -48,6 +48,12 @@
 // belong to the hole, so it leaves the boundary with the hole; a node that becomes the node
 // before a face's gap gets a new outgoing edge and is unsealed. When the active boundary has
 // no unsealed edge outside the hole's chain, the hole is included as a marked large face.
+// In sealed streams the hole flag has a second context, used when the widened focus touches a
+// sealed edge (for a boundary's last face: when its focus edge is sealed). The header records
+// the option as an extension: the most-frequent-vertex-entry field (0..8) holds 15, then the
+// entry and 4 extension bits (bit 0). It is written only when the option is on and holes
+// occur, so every other stream is unchanged. Measured in README.md: geometry improves, but
+// connectivity costs about as much, so the option is off by default.
 //
 // Moving the focus (section 4.4). After a face the focus is its exit: the node just before its
 // last edge (so the next face is the neighbour across that edge). Then, depending on Focus:
