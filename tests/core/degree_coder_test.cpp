@@ -459,10 +459,11 @@ TEST(DegreeCoder, DamagedInputEndsInAnErrorNeverACrash) {
   const IndexedMesh mesh =
       fixtures::disjoint_union(fixtures::disjoint_union(coding_fixtures::holed_slab(2), fixtures::bowtie()),
                                random_polygon_mesh(3));
+  for (const bool seal : {false, true})
   for (const std::uint8_t revision : {std::uint8_t{0}, kLatestConnectivityRevision})
   for (const Focus focus : kFoci) {
-    SCOPED_TRACE(focus_name(focus) + " revision " + std::to_string(revision));
-    ConnectivityOptions options = degree_options(focus);
+    SCOPED_TRACE(focus_name(focus) + " revision " + std::to_string(revision) + (seal ? " sealed holes" : ""));
+    ConnectivityOptions options = degree_options(focus, false, seal);
     options.revision = revision;
     const CodedMesh coded = encode_mesh(mesh, options);
     std::size_t failed = 0;
@@ -512,6 +513,32 @@ TEST(DegreeCoder, ImpossibleStreamsNameTheByteAndWhatWasWrong) {
     const std::string message = error_of([&] { decode_mesh(bad, "c.pscm"); });
     EXPECT_EQ(message.substr(0, 13), "c.pscm: byte ") << message;
     EXPECT_NE(message.find(": degree coder: more components than the mesh has faces"), std::string::npos) << message;
+  }
+  {
+    // Header extensions: an unknown extension bit, and sealed holes in a mesh without holes.
+    const auto header_error = [&](std::uint32_t extensions, bool holes) {
+      RangeEncoder encoder;
+      encoder.encode_bits(2, 4);   // face mask
+      encoder.encode_bits(2, 9);   // vertex mask
+      encoder.encode_bits(15, 4);  // the extension escape
+      encoder.encode_bits(1, 4);   // the most frequent vertex entry
+      encoder.encode_bits(extensions, 4);
+      encoder.encode_bits(0, 2);  // face mode (revision 1)
+      encoder.encode_bits(holes, 1);
+      encoder.encode_bits(0, 1);
+      encoder.encode_bits(0, 1);
+      encoder.encode_bits(2, 2);
+      EscapeIntegerModel components;
+      components.encode(encoder, 1);
+      CodedMesh bad = coded;
+      bad.connectivity = encoder.finish();
+      return error_of([&] { decode_mesh(bad, "x.pscm"); });
+    };
+    EXPECT_NE(header_error(2, true).find(": degree coder: unknown header extensions"), std::string::npos)
+        << header_error(2, true);
+    EXPECT_NE(header_error(1, false).find(": degree coder: sealed holes without holes"), std::string::npos)
+        << header_error(1, false);
+    EXPECT_EQ(header_error(2, true).substr(0, 13), "x.pscm: byte ");
   }
   {
     // The cube's stream cut in half.
