@@ -286,12 +286,13 @@ class TruthObserver final : public TraceObserver {
 };
 
 TEST(DegreeCoder, TheTraceRebuildsTheCoderStateAfterEveryStep) {
+  for (const bool seal : {false, true})
   for (const degree::Focus focus : {degree::Focus::zero_or_one, degree::Focus::breadth_first}) {
     for (const auto& [name, mesh] : coding_fixtures::manifold_fixtures()) {
-      SCOPED_TRACE(name);
+      SCOPED_TRACE(name + (seal ? " (sealed holes)" : ""));
       const connectivity::SurfaceComplex complex = complex_of(mesh);
       TruthObserver truth;
-      degree::encode(complex, focus, &truth);
+      degree::encode(complex, focus, &truth, {}, seal);
       ASSERT_EQ(truth.active.size(), truth.recorder.step_count());
       for (std::size_t k = 0; k < truth.active.size(); ++k) {
         const TraceState state = truth.recorder.state_at(k + 1);
@@ -307,11 +308,12 @@ TEST(DegreeCoder, TheTraceRebuildsTheCoderStateAfterEveryStep) {
 }
 
 TEST(DegreeCoder, TheDecoderTraceIsTheEncoderTraceStepByStep) {
+  for (const bool seal : {false, true})
   for (const Focus focus : kFoci) {
     for (const auto& [name, mesh] : coding_fixtures::manifold_fixtures()) {
-      SCOPED_TRACE(focus_name(focus) + ": " + name);
+      SCOPED_TRACE(focus_name(focus) + ": " + name + (seal ? " (sealed holes)" : ""));
       TraceRecorder encoded, decoded;
-      decode_mesh(encode_mesh(mesh, degree_options(focus, true), &encoded), "", &decoded);
+      decode_mesh(encode_mesh(mesh, degree_options(focus, true, seal), &encoded), "", &decoded);
       ASSERT_EQ(encoded.step_count(), decoded.step_count());
       EXPECT_EQ(decoded.header().direction, TraceHeader::Direction::decode);
       for (std::size_t k = 0; k < encoded.step_count(); ++k) {
