@@ -30,6 +30,13 @@ if(POLYSTREAM_FUZZ)
   # Coverage feedback needs the library instrumented too, not only the fuzz entry points.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # The containers' CRC-32s would stop almost every mutation before the decoders: a fuzzing
+  # build accepts any CRC (ps::crc_matches) so the fuzzer reaches what lies behind them. The
+  # tests check the CRCs, so they cannot share such a build.
+  if(POLYSTREAM_TESTS)
+    message(FATAL_ERROR "POLYSTREAM_FUZZ accepts damaged CRCs; configure it with POLYSTREAM_TESTS=OFF (preset fuzz)")
+  endif()
+  add_compile_definitions(POLYSTREAM_FUZZING_ACCEPTS_ANY_CRC)
 endif()
 if(POLYSTREAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -63,7 +63,7 @@ void check_crc(BinaryCursor& cursor, std::span<const std::uint8_t> bytes, const 
   const std::uint64_t at = cursor.offset();
   const auto stored = cursor.read_le<std::uint32_t>("the CRC-32 of " + what);
   const std::uint32_t computed = crc32(bytes);
-  if (stored != computed)
+  if (!crc_matches(stored, computed))
     throw Error(cursor.name(), Location::byte(at),
                 "damaged: the CRC-32 of " + what + " is " + hex(stored) + ", its bytes give " + hex(computed));
 }

@@ -126,7 +126,7 @@ BlockReader::BlockReader(std::span<const std::uint8_t> bytes, std::string name)
   const std::uint64_t crc_at = cursor_.offset();
   const auto stored = cursor_.read_le<std::uint32_t>("the header's CRC-32");
   const std::uint32_t computed = crc32(bytes.first(crc_at));
-  if (stored != computed)
+  if (!crc_matches(stored, computed))
     throw Error(source(), Location::byte(crc_at),
                 "damaged: the CRC-32 of the header is " + hex(stored) + ", its bytes give " + hex(computed));
 }
@@ -140,7 +140,7 @@ bool BlockReader::next(Block& block) {
     const std::uint64_t crc_at = cursor_.offset();
     const auto stored = cursor_.read_le<std::uint32_t>("the end marker's CRC-32");
     const std::uint32_t computed = crc32(bytes_.subspan(block.offset, crc_at - block.offset));
-    if (stored != computed)
+    if (!crc_matches(stored, computed))
       throw Error(source(), Location::byte(block.offset),
                   "damaged: the CRC-32 of the end marker is " + hex(stored) + ", its bytes give " + hex(computed));
     if (cursor_.remaining() != 0) cursor_.fail(std::to_string(cursor_.remaining()) + " bytes after the end marker");
@@ -160,7 +160,7 @@ bool BlockReader::next(Block& block) {
   const std::uint64_t crc_at = cursor_.offset();
   const auto stored = cursor_.read_le<std::uint32_t>("the block's CRC-32");
   const std::uint32_t computed = crc32(bytes_.subspan(block.offset, crc_at - block.offset));
-  if (stored != computed)
+  if (!crc_matches(stored, computed))
     throw Error(source(), Location::byte(block.offset),
                 "damaged: the CRC-32 of the block at byte " + std::to_string(block.offset) + " is " + hex(stored) +
                     ", its bytes give " + hex(computed));
