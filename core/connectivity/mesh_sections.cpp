@@ -96,7 +96,12 @@ FaceCycles read_set_aside(RangeDecoder& decoder, std::uint32_t position_count, s
     corners += degree;
     if (corners > max_corners) corrupt(place, decoder, "more corners than the mesh declares");
     if (degree > 0 && position_count == 0) corrupt(place, decoder, "face references a vertex of an empty mesh");
-    for (std::uint32_t c = 0; c < degree; ++c) faces.vertices.push_back(decoder.decode_uniform(position_count - 1));
+    // Checked per corner, not per face: a damaged degree of millions would otherwise decode
+    // (and store) millions of invented corners before the face's end noticed the overrun.
+    for (std::uint32_t c = 0; c < degree; ++c) {
+      faces.vertices.push_back(decoder.decode_uniform(position_count - 1));
+      if (decoder.overrun()) decoder.require_intact(place.source, place.offset, "set-aside faces");
+    }
     faces.offsets.push_back(static_cast<std::uint32_t>(faces.vertices.size()));
     decoder.require_intact(place.source, place.offset, "set-aside faces");
   }

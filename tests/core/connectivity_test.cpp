@@ -464,6 +464,20 @@ TEST(ConnectivityGolden, Revision0GeometryStillDecodes) {
   EXPECT_TRUE(comparison.equal) << comparison.first_difference;
 }
 
+// Found by fuzz_pscm: a version-2 file (no CRC-32s) whose set-aside face declares a degree of
+// tens of millions. The overrun is caught within the face, two bytes past the end, instead of
+// after decoding (and storing) 66 million invented corners (8 s and 264 MB for 427 bytes).
+TEST(ConnectivityHostile, HugeSetAsideDegreeStopsAtTheOverrun) {
+  const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/damaged_v2_set_aside_degree.pscm";
+  try {
+    decode_mesh(read_coded_mesh(read_bytes(path), path), path);
+    FAIL() << "decoded a damaged file";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()), path + ": byte 74: set-aside faces: the arithmetic-coded stream of 74 bytes "
+                                                "ended 2 bytes too early (truncated or damaged input)");
+  }
+}
+
 TEST(ConnectivityGolden, Version2FilesStillDecode) {
   // Written by container version 2 (no attribute block, no CRC-32s) before version 3 existed.
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_v2_facefixer.pscm";
