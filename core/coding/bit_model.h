@@ -26,21 +26,12 @@ class BitModel {
   }
 
   void encode(RangeEncoder& encoder, bool bit) {
-    const std::uint32_t split = zero_probability_ * (encoder.length_ >> kPrecisionBits);
-    if (bit)
-      encoder.advance(split, encoder.length_ - split);
-    else
-      encoder.advance(0, split);
+    encoder.encode_binary(zero_probability_, bit);
     count(bit);
   }
 
   bool decode(RangeDecoder& decoder) {
-    const std::uint32_t split = zero_probability_ * (decoder.length_ >> kPrecisionBits);
-    const bool bit = decoder.value_ >= split;
-    if (bit)
-      decoder.advance(split, decoder.length_ - split);
-    else
-      decoder.advance(0, split);
+    const bool bit = decoder.decode_binary(zero_probability_);
     count(bit);
     return bit;
   }

@@ -73,6 +73,14 @@ class RangeEncoder {
   friend class BitModel;
   friend class FastBitModel;
 
+  // One bit whose 0 has probability zero_probability / 2^15 (the binary models' shared step).
+  void encode_binary(std::uint32_t zero_probability, bool bit) {
+    const std::uint32_t split = zero_probability * (length_ >> 15);
+    if (bit)
+      advance(split, length_ - split);
+    else
+      advance(0, split);
+  }
   // Moves to the sub-interval [base + low, base + low + new_length) and renormalises.
   void advance(std::uint32_t low, std::uint32_t new_length) {
     assert(new_length > 0);
@@ -143,6 +151,17 @@ class RangeDecoder {
   friend class SymbolModel;
   friend class BitModel;
   friend class FastBitModel;
+
+  // The decoding side of RangeEncoder::encode_binary.
+  bool decode_binary(std::uint32_t zero_probability) {
+    const std::uint32_t split = zero_probability * (length_ >> 15);
+    const bool bit = value_ >= split;
+    if (bit)
+      advance(split, length_ - split);
+    else
+      advance(0, split);
+    return bit;
+  }
 
   std::uint8_t next_byte() {
     if (position_ < bytes_.size()) [[likely]]
