@@ -9,6 +9,8 @@
 //   BitModel                      adaptive binary model
 //   FastBitModel                  adaptive binary model learning after every bit
 //   ContextSymbolModel            order-k context modelling over SymbolModels
+//   ContextMixingModel            binary decisions predicted from orders 1-24 of a symbol
+//                                 history, mixed (context mixing)
 //   EscapeIntegerModel            variable-size integers with escape coding
 //
 // Typical use:
@@ -31,6 +33,7 @@
 
 #include "core/coding/bit_model.h"
 #include "core/coding/fast_bit_model.h"
+#include "core/coding/context_mixing.h"
 #include "core/coding/context_model.h"
 #include "core/coding/integer_model.h"
 #include "core/coding/range_coder.h"

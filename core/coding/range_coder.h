@@ -72,6 +72,7 @@ class RangeEncoder {
   friend class SymbolModel;
   friend class BitModel;
   friend class FastBitModel;
+  friend class ContextMixingModel;
 
   // One bit whose 0 has probability zero_probability / 2^15 (the binary models' shared step).
   void encode_binary(std::uint32_t zero_probability, bool bit) {
@@ -151,6 +152,7 @@ class RangeDecoder {
   friend class SymbolModel;
   friend class BitModel;
   friend class FastBitModel;
+  friend class ContextMixingModel;
 
   // The decoding side of RangeEncoder::encode_binary.
   bool decode_binary(std::uint32_t zero_probability) {

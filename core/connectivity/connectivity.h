@@ -59,7 +59,9 @@ std::optional<ConnectivityCoder> connectivity_coder_from_name(std::string_view n
 // written before December 2026 have 0). Revision 1: the degree coder's and Face Fixer's binary
 // decisions learn after every bit (core/coding/fast_bit_model.h) and the degree coder's face
 // degrees are binarized like its vertex degrees; Edgebreaker's stream is the same in both.
-inline constexpr std::uint8_t kLatestConnectivityRevision = 1;
+// Revision 2: Face Fixer's labels (both orders) are coded by context mixing of orders 1 to 24
+// (core/coding/context_mixing.h); the degree coder and Edgebreaker are as in revision 1.
+inline constexpr std::uint8_t kLatestConnectivityRevision = 2;
 
 struct ConnectivityOptions {
   // Lossless geometry only: float32 rounds every coordinate to a float first, float64 stores

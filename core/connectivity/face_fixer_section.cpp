@@ -78,7 +78,7 @@ DecodedTraversal decode_face_fixer(RangeDecoder& decoder, bool decoder_order, co
     out.step_bits = cumulative(reversed);
   } else {
     const std::vector<std::uint32_t> sizes = read_component_sizes(decoder, max_labels, place.source, place.offset);
-    DecoderOrderLabelSource source(decoder, place.source, place.offset, revision);
+    DecoderOrderLabelSource source(decoder, place.source, place.offset, revision, sizes);
     decoded = ff::decode(source, sizes, decode_limits, observer);
     out.step_bits = cumulative(source.bits());
   }

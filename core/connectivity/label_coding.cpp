@@ -21,14 +21,29 @@ enum DecoderSymbol : std::uint32_t { dF3, dF4, dF5, dF6, dR, dL, dS, dE, dH, dM,
 constexpr std::uint32_t kEdgebreakerSymbols = 6;
 constexpr unsigned kOrder = 3;
 
-// The binary trees (label_model.h), most frequent labels first.
-// Revision 1 and later: the decisions learn after every bit (label_model.h).
-LabelModel encoder_order_model(std::uint8_t revision) {
-  return LabelModel(kEncoderSymbols, kOrder, LabelModel::chain({kR, kF4, kF3, kF5, kFc, kL, kE, kS}), revision >= 1);
+// How Face Fixer's label decisions learn in each connectivity revision (label_model.h):
+// revision 1 after every bit, revision 2 by context mixing of orders 1 to 24.
+LabelModel::Adaptation face_fixer_adaptation(std::uint8_t revision) {
+  return revision >= 2 ? LabelModel::Adaptation::mixing
+         : revision == 1 ? LabelModel::Adaptation::per_bit
+                         : LabelModel::Adaptation::periodic;
 }
-LabelModel decoder_order_model(std::uint8_t revision) {
+
+// The binary trees (label_model.h), most frequent labels first. `labels`, the label count
+// both sides know from the component sizes, sizes revision 2's tables.
+LabelModel encoder_order_model(std::uint8_t revision, std::uint64_t labels) {
+  return LabelModel(kEncoderSymbols, kOrder, LabelModel::chain({kR, kF4, kF3, kF5, kFc, kL, kE, kS}),
+                    face_fixer_adaptation(revision), labels);
+}
+LabelModel decoder_order_model(std::uint8_t revision, std::uint64_t labels) {
   return LabelModel(kDecoderSymbols, kOrder, LabelModel::chain({dR, dF4, dF3, dF5, dF6, dL, dE, dS, dH, dM}),
-                    revision >= 1);
+                    face_fixer_adaptation(revision), labels);
+}
+
+std::uint64_t label_total(const std::vector<std::uint32_t>& component_sizes) {
+  std::uint64_t total = 0;
+  for (const std::uint32_t size : component_sizes) total += size;
+  return total;
 }
 LabelModel edgebreaker_model() {
   using eb::Op;
@@ -71,7 +86,7 @@ std::vector<std::uint32_t> read_component_sizes(RangeDecoder& decoder, std::uint
 
 std::vector<double> write_face_fixer_labels(RangeEncoder& encoder, const ff::Code& code, std::uint8_t revision) {
   write_component_sizes(encoder, code.component_sizes);
-  LabelModel symbols = encoder_order_model(revision);
+  LabelModel symbols = encoder_order_model(revision, label_total(code.component_sizes));
   EscapeIntegerModel holes, stack_positions, offsets, lengths, grid_right, grid_left, grid_height;
   std::vector<double> bits;
   bits.reserve(code.labels.size());
@@ -126,9 +141,8 @@ FaceFixerLabels read_face_fixer_labels(RangeDecoder& decoder, std::uint64_t max_
                                        std::uint64_t stream_offset, std::uint8_t revision) {
   FaceFixerLabels out;
   out.component_sizes = read_component_sizes(decoder, max_labels, source, stream_offset);
-  std::uint64_t total = 0;
-  for (const std::uint32_t size : out.component_sizes) total += size;
-  LabelModel symbols = encoder_order_model(revision);
+  const std::uint64_t total = label_total(out.component_sizes);
+  LabelModel symbols = encoder_order_model(revision, total);
   EscapeIntegerModel holes, stack_positions, offsets, lengths, grid_right, grid_left, grid_height;
   out.labels.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(total, 1u << 20)));
   // A symbol read ahead (after F4 or F5) that starts the next label, and the bit reading
@@ -273,7 +287,7 @@ std::uint32_t decoder_symbol(const ff::Label& label) {
 std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder, const ff::Code& code,
                                                          std::uint8_t revision) {
   write_component_sizes(encoder, code.component_sizes);
-  LabelModel symbols = decoder_order_model(revision);
+  LabelModel symbols = decoder_order_model(revision, label_total(code.component_sizes));
   EscapeIntegerModel large_faces;
   std::vector<double> bits(code.labels.size());
   for (std::size_t t = code.labels.size(); t-- > 0;) {
@@ -294,11 +308,11 @@ std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder,
 }
 
 DecoderOrderLabelSource::DecoderOrderLabelSource(RangeDecoder& decoder, std::string source, std::uint64_t stream_offset,
-                                                 std::uint8_t revision)
+                                                 std::uint8_t revision, const std::vector<std::uint32_t>& component_sizes)
     : decoder_(decoder),
       source_(std::move(source)),
       stream_offset_(stream_offset),
-      symbols_(std::make_unique<LabelModel>(decoder_order_model(revision))) {}
+      symbols_(std::make_unique<LabelModel>(decoder_order_model(revision, label_total(component_sizes)))) {}
 
 DecoderOrderLabelSource::~DecoderOrderLabelSource() = default;
 

@@ -55,7 +55,9 @@ std::vector<double> write_face_fixer_labels_decoder_order(RangeEncoder& encoder,
 // Component sizes (read by read_component_sizes first), then labels pulled by the decoder.
 class DecoderOrderLabelSource final : public face_fixer::LabelSource {
  public:
-  DecoderOrderLabelSource(RangeDecoder& decoder, std::string source, std::uint64_t stream_offset, std::uint8_t revision);
+  // component_sizes: as read_component_sizes returned them (they size revision 2's tables).
+  DecoderOrderLabelSource(RangeDecoder& decoder, std::string source, std::uint64_t stream_offset, std::uint8_t revision,
+                          const std::vector<std::uint32_t>& component_sizes);
   ~DecoderOrderLabelSource() override;
   face_fixer::Label next(const face_fixer::DecoderView& view) override;
   Location where() const override;

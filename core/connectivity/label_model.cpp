@@ -18,7 +18,8 @@ constexpr std::uint32_t kFastIncrement = 4, kFastLimit = 1024;
 constexpr std::uint32_t kYoung = 4;
 }  // namespace
 
-LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, bool per_bit)
+LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, Adaptation adaptation,
+                       std::uint64_t expected_labels)
     : symbol_count_(symbol_count), tree_(std::move(tree)) {
   if (symbol_count < 2 || symbol_count > 64 || tree_.order.size() != symbol_count || tree_.nodes.size() + 1 != symbol_count)
     throw std::logic_error("label model: the tree must have every symbol once");
@@ -44,12 +45,17 @@ LabelModel::LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, bo
                       mask(node.split, node.end)});
   if (tree_.nodes[0].begin != 0 || tree_.nodes[0].end != symbol_count) throw std::logic_error("label model: bad root");
   const std::size_t models = std::size_t(context_count_) * tree_.nodes.size();
-  if (per_bit) {
-    fast_.assign(models, FastBitModel(kFastIncrement, kFastLimit));
-    fast_low_.assign(std::size_t(symbol_count_) * tree_.nodes.size(), FastBitModel(kFastIncrement, kFastLimit));
+  switch (adaptation) {
+    case Adaptation::periodic: models_.resize(models); break;
+    case Adaptation::per_bit:
+      fast_.assign(models, FastBitModel(kFastIncrement, kFastLimit));
+      fast_low_.assign(std::size_t(symbol_count_) * tree_.nodes.size(), FastBitModel(kFastIncrement, kFastLimit));
+      break;
+    case Adaptation::mixing:
+      mixing_ = std::make_unique<ContextMixingModel>(symbol_count_, static_cast<std::uint32_t>(tree_.nodes.size()),
+                                                     expected_labels);
+      break;
   }
-  else
-    models_.resize(models);
 }
 
 LabelModel::Tree LabelModel::chain(std::initializer_list<std::uint32_t> order) {
@@ -62,10 +68,42 @@ LabelModel::Tree LabelModel::chain(std::initializer_list<std::uint32_t> order) {
 
 void LabelModel::encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
   if (!(allowed >> symbol & 1)) throw std::logic_error("label model: encoding an impossible symbol");
-  if (fast_.empty())
+  if (mixing_)
+    encode_mixing(encoder, symbol, allowed);
+  else if (fast_.empty())
     encode_with(models_.data() + context_base(), encoder, symbol, allowed);
   else
     encode_fast(encoder, symbol, allowed);
+}
+
+void LabelModel::encode_mixing(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
+  const std::uint32_t leaf = leaf_of_[symbol];
+  for (std::uint32_t node = 0; node != kLeaf;) {
+    const bool right = leaf >= tree_.nodes[node].split;
+    const Links& links = links_[node];
+    if ((links.left_mask & allowed) && (links.right_mask & allowed)) mixing_->encode(encoder, node, right);
+    node = right ? links.right : links.left;
+  }
+  mixing_->push(symbol);
+  push(symbol);
+}
+
+std::uint32_t LabelModel::decode_mixing(RangeDecoder& decoder, std::uint64_t allowed) {
+  std::uint32_t node = 0;
+  for (;;) {
+    const Links& links = links_[node];
+    const bool left_possible = links.left_mask & allowed, right_possible = links.right_mask & allowed;
+    const bool right = left_possible && right_possible ? mixing_->decode(decoder, node) : !left_possible;
+    const std::uint32_t child = right ? links.right : links.left;
+    if (child == kLeaf) {
+      const Tree::Node& n = tree_.nodes[node];
+      const std::uint32_t symbol = tree_.order[right ? n.split : n.begin];
+      mixing_->push(symbol);
+      push(symbol);
+      return symbol;
+    }
+    node = child;
+  }
 }
 
 void LabelModel::encode_fast(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
@@ -118,6 +156,7 @@ std::uint32_t LabelModel::decode_fast(RangeDecoder& decoder, std::uint64_t allow
 }
 
 std::uint32_t LabelModel::decode(RangeDecoder& decoder, std::uint64_t allowed) {
+  if (mixing_) return decode_mixing(decoder, allowed);
   return fast_.empty() ? decode_with(models_.data() + context_base(), decoder, allowed) : decode_fast(decoder, allowed);
 }
 

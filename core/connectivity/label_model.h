@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -36,9 +37,13 @@ class LabelModel {
     std::vector<Node> nodes;
   };
 
-  // per_bit: every decision is a FastBitModel (learns after every bit; connectivity revision
-  // 1) instead of a BitModel (periodic updates; revision 0).
-  LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, bool per_bit = false);
+  // How the decisions learn, by connectivity revision: BitModels with periodic updates
+  // (revision 0), FastBitModels learning after every bit with an order-1 fallback for young
+  // order-k contexts (revision 1), or context mixing of orders 1 to 24 (revision 2, `order`
+  // unused; expected_labels sizes its tables).
+  enum class Adaptation : std::uint8_t { periodic, per_bit, mixing };
+  LabelModel(std::uint32_t symbol_count, unsigned order, Tree tree, Adaptation adaptation = Adaptation::periodic,
+             std::uint64_t expected_labels = 0);
 
   // `allowed` (bit s = symbol s possible) defaults to everything.
   void encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed = ~0ull);
@@ -66,6 +71,8 @@ class LabelModel {
   }
   void encode_fast(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
   std::uint32_t decode_fast(RangeDecoder& decoder, std::uint64_t allowed);
+  void encode_mixing(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
+  std::uint32_t decode_mixing(RangeDecoder& decoder, std::uint64_t allowed);
 
   std::uint32_t symbol_count_;
   std::uint32_t context_count_;
@@ -75,6 +82,7 @@ class LabelModel {
   std::vector<BitModel> models_;      // revision 0
   std::vector<FastBitModel> fast_;    // revision 1
   std::vector<FastBitModel> fast_low_;  // revision 1: order-1 decisions, while order 3 is young
+  std::unique_ptr<ContextMixingModel> mixing_;  // revision 2
   std::uint32_t last_ = 0;
   std::uint32_t context_ = 0;
 };

@@ -404,17 +404,17 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Revision 0 files (golden_<coder>.pscm, written before the connectivity revision existed) and
-// revision 1 files (golden_r1_<coder>.pscm): both decode, and both revisions still encode
-// byte for byte.
+// Revision 0 files (golden_<coder>.pscm, written before the connectivity revision existed),
+// revision 1 and revision 2 files (golden_r1_<coder>.pscm, golden_r2_...): all decode, and
+// every revision still encodes byte for byte.
 TEST(ConnectivityGolden, Version3FilesDecodeAndReencodeByteForByte) {
   const IndexedMesh mesh = golden_mesh();
   const bool regenerate = std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr;
-  for (const std::uint8_t revision : {std::uint8_t{0}, std::uint8_t{1}})
+  for (const std::uint8_t revision : {std::uint8_t{0}, std::uint8_t{1}, std::uint8_t{2}})
   for (const auto coder : kCoders) {
     for (const bool keep_order : {false, true}) {
       const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_" +
-                               (revision == 0 ? "" : "r1_") +
+                               (revision == 0 ? "" : "r" + std::to_string(revision) + "_") +
                                std::string(connectivity_coder_name(coder)) + (keep_order ? "_ordered" : "") + ".pscm";
       SCOPED_TRACE(path);
       ConnectivityStats stats;

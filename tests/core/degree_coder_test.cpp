@@ -683,7 +683,9 @@ TEST(DegreeCoder, SealedHolesGoldenFilesDecodeAndReencodeByteForByte) {
     const std::string path =
         std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_r1_degree-" + focus_name(focus) + "_sealed.pscm";
     SCOPED_TRACE(path);
-    const std::vector<std::uint8_t> encoded = write_coded_mesh(encode_mesh(mesh, degree_options(focus, false, true)));
+    ConnectivityOptions options = degree_options(focus, false, true);
+    options.revision = 1;  // the degree coder's stream is the same in revision 2
+    const std::vector<std::uint8_t> encoded = write_coded_mesh(encode_mesh(mesh, options));
     if (regenerate)
       std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
     const std::vector<std::uint8_t> golden = read_bytes(path);

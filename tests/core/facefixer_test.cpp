@@ -166,7 +166,7 @@ TEST(FaceFixerCoding, EdgebreakerSectionsRecoverPolygonsExactly) {
 TEST(FaceFixerCoding, LabelsSurviveTheArithmeticCoderInBothOrders) {
   const SurfaceComplex complex = complex_of(coding_fixtures::concatenate(coding_fixtures::holed_slab(2), coding_fixtures::prism(9)));
   const ff::Traversal traversal = ff::encode(complex);
-  for (const std::uint8_t revision : {std::uint8_t{0}, kLatestConnectivityRevision}) {
+  for (const std::uint8_t revision : {std::uint8_t{0}, std::uint8_t{1}, std::uint8_t{2}}) {
     RangeEncoder encoder;
     const auto bits = connectivity::write_face_fixer_labels(encoder, traversal.code, revision);
     ASSERT_EQ(bits.size(), traversal.code.labels.size());
