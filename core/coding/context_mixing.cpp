@@ -91,12 +91,14 @@ void ContextMixingModel::select_contexts() {
     const std::uint32_t k = kOrders[i];
     std::uint64_t index = 0;
     if (orders_[i].exact) {
-      for (std::uint32_t j = 0; j < k; ++j) index = index * symbol_count_ + history_[(head_ - j) & 31];
+      for (std::uint32_t j = k; j-- > 0;) index = index * symbol_count_ + (recent_ >> (4 * j) & 15);
     } else {
-      // Multiplicative hashing of the symbols (+1, so that leading zeros still count) and
-      // the order; the top bits index the table.
-      std::uint64_t h = k;
-      for (std::uint32_t j = 0; j < k; ++j) h = (h + history_[(head_ - j) & 31] + 1) * 0x9E3779B97F4A7C15ull;
+      // The last k symbols' nibbles (the newest 16 in recent_, the older ones in older_),
+      // hashed with the order; the top bits index the table.
+      const std::uint64_t newer = k >= 16 ? recent_ : recent_ & ((std::uint64_t(1) << (4 * k)) - 1);
+      const std::uint64_t older = k <= 16 ? 0 : older_ & ((std::uint64_t(1) << (4 * (k - 16))) - 1);
+      std::uint64_t h = (newer + k) * 0x9E3779B97F4A7C15ull ^ older * 0xC2B2AE3D27D4EB4Full;
+      h = (h ^ (h >> 29)) * 0xBF58476D1CE4E5B9ull;
       index = h >> (64 - orders_[i].bits);
     }
     context_[i] = static_cast<std::uint32_t>(index * decisions_);
@@ -104,8 +106,8 @@ void ContextMixingModel::select_contexts() {
 }
 
 void ContextMixingModel::push(std::uint32_t symbol) {
-  head_ = (head_ + 1) & 31;
-  history_[head_] = static_cast<std::uint8_t>(symbol);
+  older_ = older_ << 4 | recent_ >> 60;
+  recent_ = recent_ << 4 | symbol;
   select_contexts();
 }
 

@@ -69,8 +69,8 @@ class ContextMixingModel {
   std::uint32_t symbol_count_, decisions_;
   std::array<Order, kOrders.size()> orders_;
   std::array<std::uint32_t, kOrders.size()> context_{};  // per order, the current context's row
-  std::array<std::uint8_t, 32> history_{};               // the last 32 symbols, newest at head_
-  std::uint32_t head_ = 0;
+  // The last 32 symbols, 4 bits each: the newest 16 in recent_ (newest lowest), then older_.
+  std::uint64_t recent_ = 0, older_ = 0;
   std::vector<std::array<std::int32_t, kInputs>> weights_;  // per decision, 16 fractional bits
   std::array<std::int32_t, kInputs> stretched_{};
   std::uint32_t p_ = 2048;
