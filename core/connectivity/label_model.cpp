@@ -66,39 +66,32 @@ LabelModel::Tree LabelModel::chain(std::initializer_list<std::uint32_t> order) {
   return tree;
 }
 
-void LabelModel::encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
-  if (!(allowed >> symbol & 1)) throw std::logic_error("label model: encoding an impossible symbol");
-  if (mixing_)
-    encode_mixing(encoder, symbol, allowed);
-  else if (fast_.empty())
-    encode_with(models_.data() + context_base(), encoder, symbol, allowed);
-  else
-    encode_fast(encoder, symbol, allowed);
-}
-
-void LabelModel::encode_mixing(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
+// The tree walks, shared by every adaptation: `code(node, right)` codes one decision that both
+// sides can make (both children hold a possible symbol), `decide(node)` decodes one.
+template <typename Code>
+void LabelModel::walk_encoding(std::uint32_t symbol, std::uint64_t allowed, Code&& code) {
   const std::uint32_t leaf = leaf_of_[symbol];
   for (std::uint32_t node = 0; node != kLeaf;) {
     const bool right = leaf >= tree_.nodes[node].split;
     const Links& links = links_[node];
-    if ((links.left_mask & allowed) && (links.right_mask & allowed)) mixing_->encode(encoder, node, right);
+    if ((links.left_mask & allowed) && (links.right_mask & allowed)) code(node, right);
     node = right ? links.right : links.left;
   }
-  mixing_->push(symbol);
   push(symbol);
 }
 
-std::uint32_t LabelModel::decode_mixing(RangeDecoder& decoder, std::uint64_t allowed) {
+template <typename Decide>
+std::uint32_t LabelModel::walk_decoding(std::uint64_t allowed, Decide&& decide) {
   std::uint32_t node = 0;
   for (;;) {
     const Links& links = links_[node];
     const bool left_possible = links.left_mask & allowed, right_possible = links.right_mask & allowed;
-    const bool right = left_possible && right_possible ? mixing_->decode(decoder, node) : !left_possible;
+    // With nothing possible on either side (a caller's mistake) the right side is taken.
+    const bool right = left_possible && right_possible ? decide(node) : !left_possible;
     const std::uint32_t child = right ? links.right : links.left;
     if (child == kLeaf) {
       const Tree::Node& n = tree_.nodes[node];
       const std::uint32_t symbol = tree_.order[right ? n.split : n.begin];
-      mixing_->push(symbol);
       push(symbol);
       return symbol;
     }
@@ -106,14 +99,14 @@ std::uint32_t LabelModel::decode_mixing(RangeDecoder& decoder, std::uint64_t all
   }
 }
 
-void LabelModel::encode_fast(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
-  FastBitModel* high = fast_.data() + context_base();
-  FastBitModel* low = fast_low_.data() + std::size_t(last_) * tree_.nodes.size();
-  const std::uint32_t leaf = leaf_of_[symbol];
-  for (std::uint32_t node = 0; node != kLeaf;) {
-    const bool right = leaf >= tree_.nodes[node].split;
-    const Links& links = links_[node];
-    if ((links.left_mask & allowed) && (links.right_mask & allowed)) {
+void LabelModel::encode(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
+  if (!(allowed >> symbol & 1)) throw std::logic_error("label model: encoding an impossible symbol");
+  if (mixing_) {
+    walk_encoding(symbol, allowed, [&](std::uint32_t node, bool right) { mixing_->encode(encoder, node, right); });
+  } else if (!fast_.empty()) {
+    FastBitModel* high = fast_.data() + context_base();
+    FastBitModel* low = fast_low_.data() + std::size_t(last_) * tree_.nodes.size();
+    walk_encoding(symbol, allowed, [&](std::uint32_t node, bool right) {
       if (high[node].seen() >= kYoung) {
         high[node].encode(encoder, right);
         low[node].observe(right);
@@ -121,74 +114,31 @@ void LabelModel::encode_fast(RangeEncoder& encoder, std::uint32_t symbol, std::u
         low[node].encode(encoder, right);
         high[node].observe(right);
       }
-    }
-    node = right ? links.right : links.left;
-  }
-  push(symbol);
-}
-
-std::uint32_t LabelModel::decode_fast(RangeDecoder& decoder, std::uint64_t allowed) {
-  FastBitModel* high = fast_.data() + context_base();
-  FastBitModel* low = fast_low_.data() + std::size_t(last_) * tree_.nodes.size();
-  std::uint32_t node = 0;
-  for (;;) {
-    const Links& links = links_[node];
-    const bool left_possible = links.left_mask & allowed, right_possible = links.right_mask & allowed;
-    bool right = !left_possible;
-    if (left_possible && right_possible) {
-      if (high[node].seen() >= kYoung) {
-        right = high[node].decode(decoder);
-        low[node].observe(right);
-      } else {
-        right = low[node].decode(decoder);
-        high[node].observe(right);
-      }
-    }
-    const std::uint32_t child = right ? links.right : links.left;
-    if (child == kLeaf) {
-      const Tree::Node& n = tree_.nodes[node];
-      const std::uint32_t symbol = tree_.order[right ? n.split : n.begin];
-      push(symbol);
-      return symbol;
-    }
-    node = child;
+    });
+  } else {
+    BitModel* models = models_.data() + context_base();
+    walk_encoding(symbol, allowed, [&](std::uint32_t node, bool right) { models[node].encode(encoder, right); });
   }
 }
 
 std::uint32_t LabelModel::decode(RangeDecoder& decoder, std::uint64_t allowed) {
-  if (mixing_) return decode_mixing(decoder, allowed);
-  return fast_.empty() ? decode_with(models_.data() + context_base(), decoder, allowed) : decode_fast(decoder, allowed);
-}
-
-template <typename Model>
-void LabelModel::encode_with(Model* models, RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed) {
-  const std::uint32_t leaf = leaf_of_[symbol];
-  for (std::uint32_t node = 0; node != kLeaf;) {
-    const bool right = leaf >= tree_.nodes[node].split;
-    const Links& links = links_[node];
-    if ((links.left_mask & allowed) && (links.right_mask & allowed)) models[node].encode(encoder, right);
-    node = right ? links.right : links.left;
+  if (mixing_) return walk_decoding(allowed, [&](std::uint32_t node) { return mixing_->decode(decoder, node); });
+  if (!fast_.empty()) {
+    FastBitModel* high = fast_.data() + context_base();
+    FastBitModel* low = fast_low_.data() + std::size_t(last_) * tree_.nodes.size();
+    return walk_decoding(allowed, [&](std::uint32_t node) {
+      if (high[node].seen() >= kYoung) {
+        const bool right = high[node].decode(decoder);
+        low[node].observe(right);
+        return right;
+      }
+      const bool right = low[node].decode(decoder);
+      high[node].observe(right);
+      return right;
+    });
   }
-  push(symbol);
-}
-
-template <typename Model>
-std::uint32_t LabelModel::decode_with(Model* models, RangeDecoder& decoder, std::uint64_t allowed) {
-  std::uint32_t node = 0;
-  for (;;) {
-    const Links& links = links_[node];
-    const bool left_possible = links.left_mask & allowed, right_possible = links.right_mask & allowed;
-    // With nothing possible on either side (a caller's mistake) the right side is taken.
-    const bool right = left_possible && right_possible ? models[node].decode(decoder) : !left_possible;
-    const std::uint32_t child = right ? links.right : links.left;
-    if (child == kLeaf) {
-      const Tree::Node& n = tree_.nodes[node];
-      const std::uint32_t symbol = tree_.order[right ? n.split : n.begin];
-      push(symbol);
-      return symbol;
-    }
-    node = child;
-  }
+  BitModel* models = models_.data() + context_base();
+  return walk_decoding(allowed, [&](std::uint32_t node) { return models[node].decode(decoder); });
 }
 
 }  // namespace ps::connectivity

@@ -61,18 +61,15 @@ class LabelModel {
   static constexpr std::uint32_t kLeaf = 0xFFFFFFFFu;
 
   std::size_t context_base() const { return std::size_t(context_) * tree_.nodes.size(); }
-  template <typename Model>
-  void encode_with(Model* models, RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
-  template <typename Model>
-  std::uint32_t decode_with(Model* models, RangeDecoder& decoder, std::uint64_t allowed);
+  template <typename Code>
+  void walk_encoding(std::uint32_t symbol, std::uint64_t allowed, Code&& code);
+  template <typename Decide>
+  std::uint32_t walk_decoding(std::uint64_t allowed, Decide&& decide);
   void push(std::uint32_t symbol) {
     context_ = (context_ * symbol_count_ + symbol) % context_count_;
     last_ = symbol;
+    if (mixing_) mixing_->push(symbol);
   }
-  void encode_fast(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
-  std::uint32_t decode_fast(RangeDecoder& decoder, std::uint64_t allowed);
-  void encode_mixing(RangeEncoder& encoder, std::uint32_t symbol, std::uint64_t allowed);
-  std::uint32_t decode_mixing(RangeDecoder& decoder, std::uint64_t allowed);
 
   std::uint32_t symbol_count_;
   std::uint32_t context_count_;
