@@ -59,8 +59,8 @@ std::optional<ConnectivityCoder> connectivity_coder_from_name(std::string_view n
 // written before December 2026 have 0). Revision 1: the degree coder's and Face Fixer's binary
 // decisions learn after every bit (core/coding/fast_bit_model.h) and the degree coder's face
 // degrees are binarized like its vertex degrees; Edgebreaker's stream is the same in both.
-// Revision 2: Face Fixer's labels (both orders) are coded by context mixing of orders 1 to 24
-// (core/coding/context_mixing.h); the degree coder and Edgebreaker are as in revision 1.
+// Revision 2: the Face Fixer (both orders) and Edgebreaker labels are coded by context mixing
+// of orders 1 to 24 (core/coding/context_mixing.h); the degree coder is as in revision 1.
 inline constexpr std::uint8_t kLatestConnectivityRevision = 2;
 
 struct ConnectivityOptions {

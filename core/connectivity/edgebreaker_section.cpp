@@ -64,7 +64,7 @@ class DiagonalCoder {
 }  // namespace
 
 EncodedTraversal encode_edgebreaker(RangeEncoder& encoder, const SurfaceComplex& polygons, bool trace,
-                                    TraversalNumbering numbering) {
+                                    TraversalNumbering numbering, std::uint8_t revision) {
   EncodedTraversal out;
   const ClosedTriangles closed = close_holes(fan_triangulate(polygons));
   const SurfaceComplex& m = closed.complex;
@@ -83,7 +83,7 @@ EncodedTraversal encode_edgebreaker(RangeEncoder& encoder, const SurfaceComplex&
   }
   const eb::Traversal traversal = eb::encode(m, trace ? &out.trace : nullptr, {vertex_ids, face_ids});
   const double before = encoder.bits_spent();
-  out.step_bits = cumulative(write_edgebreaker_labels(encoder, traversal.code));
+  out.step_bits = cumulative(write_edgebreaker_labels(encoder, traversal.code, revision));
   out.label_bits = encoder.bits_spent() - before;
   out.components = traversal.code.component_sizes.size();
   out.holes = polygons.hole_count();
@@ -171,10 +171,10 @@ EncodedTraversal encode_edgebreaker(RangeEncoder& encoder, const SurfaceComplex&
 }
 
 DecodedTraversal decode_edgebreaker(RangeDecoder& decoder, const TraversalLimits& limits, const StreamPlace& place,
-                                    bool trace) {
+                                    bool trace, std::uint8_t revision) {
   DecodedTraversal out;
   const std::uint64_t max_triangles = 2 * limits.corners + 2;
-  const EdgebreakerLabels labels = read_edgebreaker_labels(decoder, max_triangles, place.source, place.offset);
+  const EdgebreakerLabels labels = read_edgebreaker_labels(decoder, max_triangles, place.source, place.offset, revision);
   TraceRecorder triangle_trace;
   const eb::DecodedTriangles decoded = eb::decode(labels.labels, labels.component_sizes,
                                                   {max_triangles, 2 * limits.corners + 2}, place.source,

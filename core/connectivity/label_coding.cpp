@@ -45,10 +45,12 @@ std::uint64_t label_total(const std::vector<std::uint32_t>& component_sizes) {
   for (const std::uint32_t size : component_sizes) total += size;
   return total;
 }
-LabelModel edgebreaker_model() {
+// Edgebreaker's stream is the same in revisions 0 and 1; revision 2 mixes contexts.
+LabelModel edgebreaker_model(std::uint8_t revision, std::uint64_t labels) {
   using eb::Op;
   const auto s = [](Op op) { return static_cast<std::uint32_t>(op); };
-  return LabelModel(kEdgebreakerSymbols, kOrder, LabelModel::chain({s(Op::C), s(Op::R), s(Op::L), s(Op::E), s(Op::S), s(Op::M)}));
+  return LabelModel(kEdgebreakerSymbols, kOrder, LabelModel::chain({s(Op::C), s(Op::R), s(Op::L), s(Op::E), s(Op::S), s(Op::M)}),
+                    revision >= 2 ? LabelModel::Adaptation::mixing : LabelModel::Adaptation::periodic, labels);
 }
 
 [[noreturn]] void corrupt(const std::string& source, std::uint64_t offset, const RangeDecoder& decoder,
@@ -352,9 +354,9 @@ ff::Label DecoderOrderLabelSource::next(const ff::DecoderView& view) {
 
 // --- Edgebreaker -----------------------------------------------------------------------------
 
-std::vector<double> write_edgebreaker_labels(RangeEncoder& encoder, const eb::Code& code) {
+std::vector<double> write_edgebreaker_labels(RangeEncoder& encoder, const eb::Code& code, std::uint8_t revision) {
   write_component_sizes(encoder, code.component_sizes);
-  LabelModel symbols = edgebreaker_model();
+  LabelModel symbols = edgebreaker_model(revision, label_total(code.component_sizes));
   EscapeIntegerModel stack_positions, offsets, lengths;
   std::vector<double> bits;
   bits.reserve(code.labels.size());
@@ -372,12 +374,11 @@ std::vector<double> write_edgebreaker_labels(RangeEncoder& encoder, const eb::Co
 }
 
 EdgebreakerLabels read_edgebreaker_labels(RangeDecoder& decoder, std::uint64_t max_labels, const std::string& source,
-                                          std::uint64_t stream_offset) {
+                                          std::uint64_t stream_offset, std::uint8_t revision) {
   EdgebreakerLabels out;
   out.component_sizes = read_component_sizes(decoder, max_labels, source, stream_offset);
-  std::uint64_t total = 0;
-  for (const std::uint32_t size : out.component_sizes) total += size;
-  LabelModel symbols = edgebreaker_model();
+  const std::uint64_t total = label_total(out.component_sizes);
+  LabelModel symbols = edgebreaker_model(revision, total);
   EscapeIntegerModel stack_positions, offsets, lengths;
   out.labels.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(total, 1u << 20)));
   for (std::uint64_t t = 0; t < total; ++t) {

@@ -80,13 +80,14 @@ std::vector<std::uint32_t> read_component_sizes(RangeDecoder& decoder, std::uint
                                                 const std::string& source, std::uint64_t stream_offset);
 
 // --- Edgebreaker --------------------------------------------------------------------------
-std::vector<double> write_edgebreaker_labels(RangeEncoder& encoder, const edgebreaker::Code& code);
+// revision: as for Face Fixer (revision 2 mixes contexts; 0 and 1 share one stream).
+std::vector<double> write_edgebreaker_labels(RangeEncoder& encoder, const edgebreaker::Code& code, std::uint8_t revision);
 struct EdgebreakerLabels {
   std::vector<edgebreaker::Label> labels;
   std::vector<std::uint32_t> component_sizes;
   std::vector<double> bits;
 };
 EdgebreakerLabels read_edgebreaker_labels(RangeDecoder& decoder, std::uint64_t max_labels, const std::string& source,
-                                          std::uint64_t stream_offset);
+                                          std::uint64_t stream_offset, std::uint8_t revision);
 
 }  // namespace ps::connectivity

@@ -90,7 +90,8 @@ EncodedTraversal connectivity::encode_traversal(RangeEncoder& encoder, const Sur
                                   const ConnectivityOptions& options, std::uint64_t corners, bool trace,
                                   TraversalNumbering numbering) {
   switch (options.coder) {
-    case ConnectivityCoder::edgebreaker: return encode_edgebreaker(encoder, complex, trace, numbering);
+    case ConnectivityCoder::edgebreaker:
+      return encode_edgebreaker(encoder, complex, trace, numbering, options.revision);
     case ConnectivityCoder::degree:
       return encode_degree(encoder, complex, static_cast<degree::Focus>(options.focus), corners, trace, numbering,
                            options.revision, options.seal_holes);
@@ -235,7 +236,9 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source, Trace
   const TraversalLimits limits{coded.face_count, coded.corner_count};
   DecodedTraversal traversal;
   switch (coded.coder) {
-    case ConnectivityCoder::edgebreaker: traversal = decode_edgebreaker(decoder, limits, place, trace != nullptr); break;
+    case ConnectivityCoder::edgebreaker:
+      traversal = decode_edgebreaker(decoder, limits, place, trace != nullptr, coded.revision);
+      break;
     case ConnectivityCoder::degree:
       traversal = decode_degree(decoder, limits, place, trace != nullptr, coded.revision);
       break;

@@ -89,9 +89,9 @@ DecodedTraversal decode_face_fixer(RangeDecoder& decoder, bool decoder_order, co
                                    const StreamPlace& place, bool trace, std::uint8_t revision);
 
 EncodedTraversal encode_edgebreaker(RangeEncoder& encoder, const SurfaceComplex& polygons, bool trace,
-                                    TraversalNumbering numbering);
+                                    TraversalNumbering numbering, std::uint8_t revision);
 DecodedTraversal decode_edgebreaker(RangeDecoder& decoder, const TraversalLimits& limits, const StreamPlace& place,
-                                    bool trace);
+                                    bool trace, std::uint8_t revision);
 
 // --- stitching, set-aside faces, order --------------------------------------------------
 

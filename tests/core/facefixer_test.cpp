@@ -129,7 +129,7 @@ void expect_section_round_trip(const SurfaceComplex& complex, ConnectivityTestMo
   RangeEncoder encoder;
   connectivity::EncodedTraversal encoded =
       mode == ConnectivityTestMode::edgebreaker
-          ? connectivity::encode_edgebreaker(encoder, complex, false, {})
+          ? connectivity::encode_edgebreaker(encoder, complex, false, {}, kLatestConnectivityRevision)
           : connectivity::encode_face_fixer(encoder, complex, mode == ConnectivityTestMode::decoder_order, false, {}, false, kLatestConnectivityRevision);
   const std::vector<std::uint8_t> bytes = encoder.finish();
   RangeDecoder decoder(bytes);
@@ -137,7 +137,7 @@ void expect_section_round_trip(const SurfaceComplex& complex, ConnectivityTestMo
   const connectivity::StreamPlace place{"test", 0};
   const connectivity::DecodedTraversal decoded =
       mode == ConnectivityTestMode::edgebreaker
-          ? connectivity::decode_edgebreaker(decoder, limits, place, false)
+          ? connectivity::decode_edgebreaker(decoder, limits, place, false, kLatestConnectivityRevision)
           : connectivity::decode_face_fixer(decoder, mode == ConnectivityTestMode::decoder_order, limits, place, false, kLatestConnectivityRevision);
   EXPECT_TRUE(decoder.consumed_exactly());
   FaceCycles expected = encoded.faces;
@@ -203,7 +203,7 @@ bool decodes(std::span<const std::uint8_t> bytes, ConnectivityTestMode mode, con
   try {
     RangeDecoder decoder(bytes);
     const connectivity::StreamPlace place{"damaged", 0};
-    if (mode == ConnectivityTestMode::edgebreaker) connectivity::decode_edgebreaker(decoder, limits, place, true);
+    if (mode == ConnectivityTestMode::edgebreaker) connectivity::decode_edgebreaker(decoder, limits, place, true, kLatestConnectivityRevision);
     else connectivity::decode_face_fixer(decoder, mode == ConnectivityTestMode::decoder_order, limits, place, true, kLatestConnectivityRevision);
     return decoder.consumed_exactly();  // what decode_mesh requires after the last section
   } catch (const Error&) {
@@ -219,7 +219,7 @@ TEST(FaceFixerCoding, DamagedSectionsFailCleanly) {
                           ConnectivityTestMode::edgebreaker}) {
     SCOPED_TRACE(int(mode));
     RangeEncoder encoder;
-    if (mode == ConnectivityTestMode::edgebreaker) connectivity::encode_edgebreaker(encoder, complex, false, {});
+    if (mode == ConnectivityTestMode::edgebreaker) connectivity::encode_edgebreaker(encoder, complex, false, {}, kLatestConnectivityRevision);
     else connectivity::encode_face_fixer(encoder, complex, mode == ConnectivityTestMode::decoder_order, false, {}, false, kLatestConnectivityRevision);
     const std::vector<std::uint8_t> bytes = encoder.finish();
     ASSERT_TRUE(decodes(bytes, mode, limits));
