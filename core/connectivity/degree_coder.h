@@ -272,8 +272,13 @@ class Machine {
     std::uint32_t members[2] = {0, 0};
   };
 
-  bool uses_list(int l) const;
-  bool qualifies(int l, std::uint32_t slots) const;
+  // Which focus lists the strategy keeps, and who belongs in them (inline: asked for every
+  // slot change).
+  bool uses_list(int l) const { return uses_list_[l]; }
+  bool qualifies(int l, std::uint32_t slots) const {
+    if (l == 0) return slots == 0;
+    return focus_ == Focus::breadth_first || slots <= 1;
+  }
   std::uint32_t new_node(std::uint32_t vertex, std::uint32_t degree, std::uint32_t slots, std::uint32_t boundary,
                          std::uint64_t age);
   std::uint32_t new_boundary();
@@ -317,6 +322,7 @@ class Machine {
   void report_state(std::uint32_t gate);
 
   Focus focus_;
+  bool uses_list_[2];  // list 0: every strategy but current; list 1: zero_or_one, breadth_first
   bool seal_holes_ = false;
   TraceObserver* trace_;
   std::span<const std::uint32_t> trace_vertices_;

@@ -51,22 +51,11 @@ constexpr std::uint32_t kRunLimit = 8;
 }  // namespace
 
 Machine::Machine(Focus focus, TraceObserver* trace, std::span<const std::uint32_t> trace_vertices, bool keep_labels)
-    : focus_(focus), trace_(trace), trace_vertices_(trace_vertices), keep_labels_(keep_labels || trace) {}
-
-bool Machine::uses_list(int l) const {
-  switch (focus_) {
-    case Focus::current: return false;
-    case Focus::zero: return l == 0;
-    case Focus::zero_or_one:
-    case Focus::breadth_first: return true;
-  }
-  return false;
-}
-
-bool Machine::qualifies(int l, std::uint32_t slots) const {
-  if (focus_ == Focus::breadth_first) return l == 0 ? slots == 0 : true;
-  return l == 0 ? slots == 0 : slots <= 1;
-}
+    : focus_(focus),
+      uses_list_{focus != Focus::current, focus == Focus::zero_or_one || focus == Focus::breadth_first},
+      trace_(trace),
+      trace_vertices_(trace_vertices),
+      keep_labels_(keep_labels || trace) {}
 
 std::uint64_t Machine::active_slots() const { return active_ == kNoNode ? 0 : boundaries_[active_].slots; }
 std::uint32_t Machine::active_nodes() const { return active_ == kNoNode ? 0 : boundaries_[active_].nodes; }

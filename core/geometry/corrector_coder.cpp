@@ -35,11 +35,6 @@ unsigned CorrectorCoder::decode_selection(RangeDecoder& decoder, int candidates)
   return selections_[candidates - 2].decode(decoder) + 1;
 }
 
-std::uint8_t CorrectorCoder::spread_of(std::uint64_t candidate_range, int candidates) {
-  if (candidates < 2) return 0;
-  return static_cast<std::uint8_t>(std::min<unsigned>(1 + std::bit_width(candidate_range), kSpreads - 1));
-}
-
 int CorrectorCoder::context(Rule rule, int axis, const std::array<std::int64_t, 3>& d) const {
   if (axis == 0) return 0;
   const Average& average = averages_[static_cast<int>(rule)];

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -28,7 +29,11 @@ class CorrectorCoder {
   // kSpreads - 1. Disagreeing parallelograms predict a vertex poorly.
   static constexpr int kSpreads = 6;
   using Spreads = std::array<std::uint8_t, 3>;
-  static std::uint8_t spread_of(std::uint64_t candidate_range, int candidates);
+  // Inline: asked for every axis of every position.
+  static std::uint8_t spread_of(std::uint64_t candidate_range, int candidates) {
+    if (candidates < 2) return 0;
+    return static_cast<std::uint8_t>(std::min<unsigned>(1 + std::bit_width(candidate_range), kSpreads - 1));
+  }
 
   // Whether the encoder chooses which of a vertex's predictions to average (quantized mode):
   // ACROSS with two or more parallelograms that disagree by at least 8 grid steps on an axis

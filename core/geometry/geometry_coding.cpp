@@ -1,6 +1,7 @@
 // Geometry coding along the prediction plan (dissertation section 5.1; Isenburg & Alliez
 // 2002; the quantized and lossless float modes of geometry.h) and the geometry section bytes.
 
+#include <algorithm>
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -52,21 +53,25 @@ struct GridCandidates {
 GridCandidates grid_candidates(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& q) {
   GridCandidates g;
   g.count = p.count;
-  for (int k = 0; k < 3; ++k) {
-    std::int64_t low = INT64_MAX, high = INT64_MIN;
-    for (int c = 0; c < p.count; ++c) {
-      const geometry::Candidate& candidate = p.candidates[c];
-      std::int64_t value = q[candidate.p1][k];
-      if (p.rule != Rule::delta && p.rule != Rule::none) {
-        const std::int64_t p1 = value, p2 = q[candidate.p2][k], p3 = q[candidate.p3][k];
-        value = p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;
-      }
-      g.value[k][c] = value;
-      low = std::min(low, value);
-      high = std::max(high, value);
+  if (p.count == 0) return g;
+  const bool parallelogram = p.rule != Rule::delta && p.rule != Rule::none;
+  // Candidate by candidate, so each one's three positions are read once for all axes.
+  for (int c = 0; c < p.count; ++c) {
+    const geometry::Candidate& candidate = p.candidates[c];
+    const std::array<std::uint32_t, 3>& first = q[candidate.p1];
+    for (int k = 0; k < 3; ++k) g.value[k][c] = first[k];
+    if (!parallelogram) continue;
+    const std::array<std::uint32_t, 3>& second = q[candidate.p2];
+    const std::array<std::uint32_t, 3>& third = q[candidate.p3];
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t p1 = first[k], p2 = second[k], p3 = third[k];
+      g.value[k][c] = p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;
     }
-    if (p.count)
-      g.spreads[k] = CorrectorCoder::spread_of(static_cast<std::uint64_t>(high - low), p.rule == Rule::across ? p.count : 1);
+  }
+  const int spread_candidates = p.rule == Rule::across ? p.count : 1;
+  for (int k = 0; k < 3; ++k) {
+    const auto [low, high] = std::minmax_element(g.value[k].begin(), g.value[k].begin() + p.count);
+    g.spreads[k] = CorrectorCoder::spread_of(static_cast<std::uint64_t>(*high - *low), spread_candidates);
   }
   return g;
 }

@@ -75,7 +75,10 @@ class Planner {
     const std::size_t face_count = faces_.offsets.empty() ? 0 : faces_.offsets.size() - 1;
     for (std::uint32_t f = 0; f < face_count; ++f) walk_face(f);
     for (std::uint32_t v = 0; v < vertex_count; ++v)
-      if (!decoded_[v]) emit(none_for(v));
+      if (!decoded_[v]) {
+        none_for(v, plans_[0]);
+        emit(plans_[0]);
+      }
   }
 
  private:
@@ -104,21 +107,22 @@ class Planner {
     return kNoVertex;
   }
 
-  static void add(PlannedVertex& p, Candidate c) {
-    if (p.count < kMaxCandidates) p.candidates[p.count++] = c;
-  }
-
   // Every face around v (the connectivity is known): within candidates from faces with three
   // decoded consecutive corners next to v, else across candidates from decoded edges one step
-  // away from v with a decoded face on their other side.
-  PlannedVertex rule_for(std::uint32_t begin, std::uint32_t n, std::uint32_t i) const {
+  // away from v with a decoded face on their other side. Fills `out` in place (the walk keeps
+  // two plans and swaps which is the best, instead of copying 72 bytes per look); candidates
+  // past out.count keep whatever they held, and nobody reads them.
+  void rule_for(std::uint32_t begin, std::uint32_t n, std::uint32_t i, PlannedVertex& out) {
     const std::uint32_t v = faces_.vertices[begin + i];
-    PlannedVertex within, across;
-    within.vertex = across.vertex = v;
-    within.rule = Rule::within;
-    across.rule = Rule::across;
+    out.vertex = v;
+    out.rule = Rule::within;
+    out.count = 0;  // the within candidates go straight into out, the across ones aside
+    std::uint8_t across = 0;
+    const auto add = [](Candidate* list, std::uint8_t& count, Candidate c) {
+      if (count < kMaxCandidates) list[count++] = c;
+    };
     const std::uint32_t end = std::min(index_.start[v + 1], index_.start[v] + kCornerLimit);
-    for (std::uint32_t e = index_.start[v]; e < end && within.count < kMaxCandidates; ++e) {
+    for (std::uint32_t e = index_.start[v]; e < end && out.count < kMaxCandidates; ++e) {
       const CornerEntry& entry = index_.entries[e];
       const std::uint32_t g = entry.face, g_n = entry.degree;
       if (g_n < 3) continue;  // no rule uses a face of fewer than three corners
@@ -126,12 +130,12 @@ class Planner {
       const auto try_across = [&](std::uint32_t near, std::uint32_t far) {
         if (!known(near) || !known(far) || near == far || near == v || far == v) return;
         const std::uint32_t x = across_vertex(far, near, g);
-        if (x != kNoVertex) add(across, {far, x, near, 0});
+        if (x != kNoVertex) add(across_, across, {far, x, near, 0});
       };
       if (g_n == 3) {
         // No within rule in a triangle, and its two sides name the same edge: the one from
         // the previous corner (near) to the next (far).
-        if (!within.count && across.count < kMaxCandidates) try_across(entry.prev, entry.next);
+        if (!out.count && across < kMaxCandidates) try_across(entry.prev, entry.next);
         continue;
       }
       const std::uint32_t g_begin = faces_.offsets[g], j = entry.corner - g_begin;
@@ -139,44 +143,46 @@ class Planner {
         const std::uint32_t p1 = at(g_begin, g_n, j, side), p2 = at(g_begin, g_n, j, 2 * side),
                             p3 = at(g_begin, g_n, j, 3 * side);
         if (known(p1) && known(p2) && known(p3) && p1 != v && p2 != v && p3 != v)
-          add(within, {p1, p2, p3, polygon_coefficient(g_n)});
+          add(out.candidates, out.count, {p1, p2, p3, polygon_coefficient(g_n)});
         if (g_n == 4) break;  // a quad's two sides give the same parallelogram
       }
-      if (within.count || across.count == kMaxCandidates) continue;
+      if (out.count || across == kMaxCandidates) continue;
       try_across(entry.prev, at(g_begin, g_n, j, -2));
       try_across(entry.next, at(g_begin, g_n, j, 2));
     }
-    if (within.count) return within;
-    if (across.count) return across;
-    PlannedVertex p;
-    p.vertex = v;
-    p.rule = Rule::delta;
-    p.count = 1;
+    if (out.count) return;
+    if (across) {
+      out.rule = Rule::across;
+      out.count = across;
+      std::copy(across_, across_ + across, out.candidates);
+      return;
+    }
+    out.rule = Rule::delta;
+    out.count = 1;
     for (const int side : {-1, 1}) {
       const std::uint32_t near = at(begin, n, i, side);
       if (known(near)) {
-        p.candidates[0].p1 = near;
-        return p;
+        out.candidates[0] = {near, kNoVertex, kNoVertex, 0};
+        return;
       }
     }
     for (std::uint32_t k = 0; k < n; ++k) {
       if (known(faces_.vertices[begin + k])) {
-        p.candidates[0].p1 = faces_.vertices[begin + k];
-        return p;
+        out.candidates[0] = {faces_.vertices[begin + k], kNoVertex, kNoVertex, 0};
+        return;
       }
     }
-    return none_for(v);
+    none_for(v, out);
   }
 
-  PlannedVertex none_for(std::uint32_t v) const {
-    PlannedVertex p;
-    p.vertex = v;
-    p.rule = Rule::none;
+  void none_for(std::uint32_t v, PlannedVertex& out) const {
+    out.vertex = v;
+    out.rule = Rule::none;
+    out.count = 0;
     if (last_ != kNoVertex) {
-      p.count = 1;
-      p.candidates[0].p1 = last_;
+      out.count = 1;
+      out.candidates[0] = {last_, kNoVertex, kNoVertex, 0};
     }
-    return p;
   }
 
   void emit(const PlannedVertex& p) {
@@ -198,28 +204,31 @@ class Planner {
         }
       for (std::uint32_t t = 0; t < n; ++t) {
         const std::uint32_t i = (start + t) % n;
-        if (!known(faces_.vertices[begin + i])) emit(rule_for(begin, n, i));
+        if (known(faces_.vertices[begin + i])) continue;
+        rule_for(begin, n, i, plans_[0]);
+        emit(plans_[0]);
       }
       return;
     }
     std::uint32_t last = 0;
     for (;;) {
-      PlannedVertex best;
+      int best = 0;  // plans_[best] is the best so far, plans_[1 - best] the one looked at
       std::uint32_t best_i = n;
       for (std::uint32_t t = 0; t < n; ++t) {
         // (last + t) mod n without a division: both are below n.
         const std::uint32_t i = last + t < n ? last + t : last + t - n;
         if (known(faces_.vertices[begin + i])) continue;
-        const PlannedVertex candidate = rule_for(begin, n, i);
-        if (best_i == n || candidate.rule < best.rule ||
-            (candidate.rule == best.rule && candidate.count > best.count)) {
-          best = candidate;
+        PlannedVertex& candidate = plans_[1 - best];
+        rule_for(begin, n, i, candidate);
+        if (best_i == n || candidate.rule < plans_[best].rule ||
+            (candidate.rule == plans_[best].rule && candidate.count > plans_[best].count)) {
+          best = 1 - best;
           best_i = i;
-          if (best.rule == Rule::within) break;
+          if (candidate.rule == Rule::within) break;
         }
       }
       if (best_i == n) return;
-      emit(best);
+      emit(plans_[best]);
       last = best_i;
     }
   }
@@ -229,6 +238,8 @@ class Planner {
   std::vector<std::uint8_t> decoded_;
   const std::function<void(const PlannedVertex&)>& visit_;
   std::uint32_t last_ = kNoVertex;  // the position planned last
+  PlannedVertex plans_[2];          // walk_face's scratch (see rule_for)
+  Candidate across_[kMaxCandidates];  // rule_for's across candidates while it looks for within ones
 };
 
 }  // namespace

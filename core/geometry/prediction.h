@@ -27,7 +27,7 @@ struct Candidate {
 inline constexpr int kMaxCandidates = 4;
 
 // One coded position: its rule and the predictions averaged for it (none: count 0 for the
-// very first position).
+// very first position). Only the first `count` candidates mean anything.
 struct PlannedVertex {
   std::uint32_t vertex = 0;
   Rule rule = Rule::none;
