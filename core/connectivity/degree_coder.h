@@ -288,7 +288,19 @@ class Machine {
     if (trace_) changes_.push_back(BoundaryChange::link(a, b));
   }
   void remove_node(std::uint32_t node);
-  void set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap);
+  // Inline, a few times per step: most changes leave a node with 2 or more slots, which
+  // qualifies it for no list but breadth_first's list of all nodes, so enter_lists (out of line)
+  // is skipped.
+  void set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap) {
+    Node& n = nodes_[node];
+    Boundary& b = boundaries_[n.boundary];
+    b.slots = b.slots - n.slots + slots;
+    n.slots = slots;
+    if (trace_) trace_slot(node);
+    if (slots <= 1 || focus_ == Focus::breadth_first) enter_lists(node, before_gap);
+  }
+  // The lists the node now qualifies for and is not in (the anchor moves to it before the gap).
+  void enter_lists(std::uint32_t node, bool before_gap);
   void relabel(std::uint32_t node, std::uint32_t boundary);
 
   // List primitives.

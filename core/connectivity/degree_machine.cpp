@@ -117,14 +117,11 @@ void Machine::trace_slot(std::uint32_t node) {
   slot_values_.push_back(nodes_[node].slots);
 }
 
-void Machine::set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap) {
+void Machine::enter_lists(std::uint32_t node, bool before_gap) {
   Node& n = nodes_[node];
   Boundary& b = boundaries_[n.boundary];
-  b.slots = b.slots - n.slots + slots;
-  n.slots = slots;
-  if (trace_) trace_slot(node);
   for (int l = 0; l < 2; ++l) {
-    if (!uses_list(l) || n.in_list[l] || n.sealed || !qualifies(l, slots)) continue;
+    if (!uses_list(l) || n.in_list[l] || n.sealed || !qualifies(l, n.slots)) continue;
     if (focus_ == Focus::breadth_first) {
       ordered_insert(l, n.boundary, node);
     } else {
