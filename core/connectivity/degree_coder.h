@@ -272,8 +272,13 @@ class Machine {
     std::uint32_t members[2] = {0, 0};
   };
 
-  bool uses_list(int l) const;
-  bool qualifies(int l, std::uint32_t slots) const;
+  // Which focus lists the strategy keeps, and who belongs in them (inline: asked for every
+  // slot change).
+  bool uses_list(int l) const { return uses_list_[l]; }
+  bool qualifies(int l, std::uint32_t slots) const {
+    if (l == 0) return slots == 0;
+    return focus_ == Focus::breadth_first || slots <= 1;
+  }
   std::uint32_t new_node(std::uint32_t vertex, std::uint32_t degree, std::uint32_t slots, std::uint32_t boundary,
                          std::uint64_t age);
   std::uint32_t new_boundary();
@@ -283,7 +288,19 @@ class Machine {
     if (trace_) changes_.push_back(BoundaryChange::link(a, b));
   }
   void remove_node(std::uint32_t node);
-  void set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap);
+  // Inline, a few times per step: most changes leave a node with 2 or more slots, which
+  // qualifies it for no list but breadth_first's list of all nodes, so enter_lists (out of line)
+  // is skipped.
+  void set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap) {
+    Node& n = nodes_[node];
+    Boundary& b = boundaries_[n.boundary];
+    b.slots = b.slots - n.slots + slots;
+    n.slots = slots;
+    if (trace_) trace_slot(node);
+    if (slots <= 1 || focus_ == Focus::breadth_first) enter_lists(node, before_gap);
+  }
+  // The lists the node now qualifies for and is not in (the anchor moves to it before the gap).
+  void enter_lists(std::uint32_t node, bool before_gap);
   void relabel(std::uint32_t node, std::uint32_t boundary);
 
   // List primitives.
@@ -317,6 +334,7 @@ class Machine {
   void report_state(std::uint32_t gate);
 
   Focus focus_;
+  bool uses_list_[2];  // list 0: every strategy but current; list 1: zero_or_one, breadth_first
   bool seal_holes_ = false;
   TraceObserver* trace_;
   std::span<const std::uint32_t> trace_vertices_;

@@ -51,22 +51,11 @@ constexpr std::uint32_t kRunLimit = 8;
 }  // namespace
 
 Machine::Machine(Focus focus, TraceObserver* trace, std::span<const std::uint32_t> trace_vertices, bool keep_labels)
-    : focus_(focus), trace_(trace), trace_vertices_(trace_vertices), keep_labels_(keep_labels || trace) {}
-
-bool Machine::uses_list(int l) const {
-  switch (focus_) {
-    case Focus::current: return false;
-    case Focus::zero: return l == 0;
-    case Focus::zero_or_one:
-    case Focus::breadth_first: return true;
-  }
-  return false;
-}
-
-bool Machine::qualifies(int l, std::uint32_t slots) const {
-  if (focus_ == Focus::breadth_first) return l == 0 ? slots == 0 : true;
-  return l == 0 ? slots == 0 : slots <= 1;
-}
+    : focus_(focus),
+      uses_list_{focus != Focus::current, focus == Focus::zero_or_one || focus == Focus::breadth_first},
+      trace_(trace),
+      trace_vertices_(trace_vertices),
+      keep_labels_(keep_labels || trace) {}
 
 std::uint64_t Machine::active_slots() const { return active_ == kNoNode ? 0 : boundaries_[active_].slots; }
 std::uint32_t Machine::active_nodes() const { return active_ == kNoNode ? 0 : boundaries_[active_].nodes; }
@@ -128,14 +117,11 @@ void Machine::trace_slot(std::uint32_t node) {
   slot_values_.push_back(nodes_[node].slots);
 }
 
-void Machine::set_slots(std::uint32_t node, std::uint32_t slots, bool before_gap) {
+void Machine::enter_lists(std::uint32_t node, bool before_gap) {
   Node& n = nodes_[node];
   Boundary& b = boundaries_[n.boundary];
-  b.slots = b.slots - n.slots + slots;
-  n.slots = slots;
-  if (trace_) trace_slot(node);
   for (int l = 0; l < 2; ++l) {
-    if (!uses_list(l) || n.in_list[l] || n.sealed || !qualifies(l, slots)) continue;
+    if (!uses_list(l) || n.in_list[l] || n.sealed || !qualifies(l, n.slots)) continue;
     if (focus_ == Focus::breadth_first) {
       ordered_insert(l, n.boundary, node);
     } else {
