@@ -6,17 +6,6 @@
 #include <algorithm>
 
 namespace ps::streamcode {
-namespace {
-
-// Removes one occurrence of `value` by moving the last element into its place (the same order
-// of operations on both sides keeps the lists identical).
-void remove_from(std::vector<std::uint32_t>& list, std::uint32_t value) {
-  const auto at = std::find(list.begin(), list.end(), value);
-  *at = list.back();
-  list.pop_back();
-}
-
-}  // namespace
 
 std::uint32_t Boundary::add_vertex(const Grid& position, std::uint64_t output) {
   std::uint32_t slot;
@@ -31,15 +20,37 @@ std::uint32_t Boundary::add_vertex(const Grid& position, std::uint64_t output) {
   v.position = position;
   v.uses = 0;
   v.output = output;
+  v.face_mark = 0;
   v.active_at = active_.add(slot, [this](std::uint32_t moved, std::uint32_t at) { vertices_[moved].active_at = at; });
   peak_ = std::max(peak_, active_count());
   return slot;
 }
 
 std::uint32_t Boundary::find_edge(std::uint32_t from, std::uint32_t to) const {
-  for (const std::uint32_t id : vertices_[to].incoming)
-    if (edges_[id].from == from) return id;
-  return kNone;
+  const Vertex& v = vertices_[to];
+  if (!v.indexed) {
+    for (const std::uint32_t id : v.incoming)
+      if (edges_[id].from == from) return id;
+    return kNone;
+  }
+  const auto at = long_lists_.lower_bound(Incoming{to, from, 0});
+  return at != long_lists_.end() && at->to == to && at->from == from ? v.incoming[at->at] : kNone;
+}
+
+// A list that outgrows kShortList gets its index (and keeps it until its vertex is finalized).
+void Boundary::index_incoming(std::uint32_t slot) {
+  Vertex& v = vertices_[slot];
+  v.indexed = true;
+  for (std::uint32_t at = 0; at < v.incoming.size(); ++at) long_lists_.insert(Incoming{slot, edges_[v.incoming[at]].from, at});
+}
+
+void Boundary::push_incoming(std::uint32_t id) {
+  HalfEdge& e = edges_[id];
+  Vertex& v = vertices_[e.to];
+  e.at_to = static_cast<std::uint32_t>(v.incoming.size());
+  v.incoming.push_back(id);
+  if (v.indexed) long_lists_.insert(Incoming{e.to, e.from, e.at_to});
+  else if (v.incoming.size() > kShortList) index_incoming(e.to);
 }
 
 std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Grid& across) {
@@ -51,16 +62,42 @@ std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Gri
     id = free_edges_.back();
     free_edges_.pop_back();
   }
-  edges_[id] = HalfEdge{from, to, across};
-  vertices_[from].outgoing.push_back(id);
-  vertices_[to].incoming.push_back(id);
+  HalfEdge& e = edges_[id];
+  e.from = from;
+  e.to = to;
+  e.across = across;
+  std::vector<std::uint32_t>& out = vertices_[from].outgoing;
+  e.at_from = static_cast<std::uint32_t>(out.size());
+  out.push_back(id);
+  push_incoming(id);
   return id;
 }
 
+// Each list loses the edge by moving its last element into its place (the same order of
+// operations on both sides keeps the lists identical).
 void Boundary::free_edge(std::uint32_t id) {
   const HalfEdge& e = edges_[id];
-  remove_from(vertices_[e.from].outgoing, id);
-  remove_from(vertices_[e.to].incoming, id);
+  std::vector<std::uint32_t>& out = vertices_[e.from].outgoing;
+  if (e.at_from + 1 != out.size()) {
+    out[e.at_from] = out.back();
+    edges_[out.back()].at_from = e.at_from;
+  }
+  out.pop_back();
+  Vertex& to = vertices_[e.to];
+  std::vector<std::uint32_t>& in = to.incoming;
+  const std::uint32_t last = in.back();
+  if (to.indexed) {
+    long_lists_.erase(Incoming{e.to, e.from, e.at_to});
+    if (last != id) {
+      long_lists_.erase(Incoming{e.to, edges_[last].from, static_cast<std::uint32_t>(in.size() - 1)});
+      long_lists_.insert(Incoming{e.to, edges_[last].from, e.at_to});
+    }
+  }
+  if (last != id) {
+    in[e.at_to] = last;
+    edges_[last].at_to = e.at_to;
+  }
+  in.pop_back();
   free_edges_.push_back(id);
 }
 
@@ -80,7 +117,16 @@ void Boundary::add_face(std::span<const std::uint32_t> corners) {
     const std::uint32_t a = corners[i], b = corners[(i + 1) % n];
     new_edge(a, b, vertices_[corners[(i + n - 1) % n]].position);
   }
-  for (std::size_t i = 0; i < n; ++i) ++vertices_[corners[i]].uses;
+  ++faces_;
+  distinct_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    Vertex& v = vertices_[corners[i]];
+    ++v.uses;
+    if (v.face_mark != faces_) {
+      v.face_mark = faces_;
+      distinct_.push_back(corners[i]);
+    }
+  }
   // Move to front (version 3): the face's corners become the newest entries of the active
   // order, c0 the newest, so an index codes how long ago a vertex was last used.
   for (std::size_t i = n; move_to_front && i-- > 0;) {
@@ -107,6 +153,7 @@ void Boundary::finalize(std::uint32_t slot) {
   Vertex& v = vertices_[slot];
   while (!v.incoming.empty()) free_edge(v.incoming.back());
   while (!v.outgoing.empty()) free_edge(v.outgoing.back());
+  v.indexed = false;  // its index entries left with its incoming edges
   active_.remove(v.active_at);
   v.active_at = kNone;
   for (int s = 0; s < kCacheSlots; ++s)

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <set>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,9 @@ using Grid = std::array<std::int32_t, 3>;
 
 struct HalfEdge {
   std::uint32_t from = kNone, to = kNone;
+  // Where the edge sits in `from`'s outgoing and `to`'s incoming list, so that removing it
+  // costs no search (a vertex of a non-manifold fan may hold thousands).
+  std::uint32_t at_from = kNone, at_to = kNone;
   Grid across{};  // the vertex before `from` in the face that made the edge
 };
 
@@ -29,6 +33,8 @@ struct Vertex {
   std::uint32_t uses = 0;
   std::uint32_t active_at = kNone;  // position in the active set's order
   std::uint64_t output = 0;         // index in the decoded stream
+  std::uint64_t face_mark = 0;      // the last face (add_face's count) that listed it as distinct
+  bool indexed = false;             // its incoming edges are in Boundary::long_lists_
   std::vector<std::uint32_t> incoming, outgoing;  // open half-edges ending / starting here
 };
 
@@ -49,13 +55,18 @@ class Boundary {
   std::uint32_t peak_active() const { return peak_; }
 
   // The open half-edge from -> to ending at `to`, or kNone (the first one in `to`'s list).
+  // Constant time for a short list, logarithmic for a long one (an index by origin), so that
+  // a fan of duplicated faces (kept, not an error) costs no scan per face.
   std::uint32_t find_edge(std::uint32_t from, std::uint32_t to) const;
 
   // The face (slots, in coded order) joins the mesh: each edge a -> b that runs against an
   // open half-edge b -> a closes it, every other edge becomes an open half-edge. All matches
   // are found (and removed) before the new half-edges are added. Use counts grow; the face's
   // corners move to the front of the cache (most recently used first, c0 first).
+  // distinct() lists the face's corners once each, in cycle order (the finalization flags'
+  // order), found by a mark per vertex: no search, whatever the degree.
   void add_face(std::span<const std::uint32_t> corners);
+  const std::vector<std::uint32_t>& distinct() const { return distinct_; }
   // Removes the vertex from the active set and frees its open half-edges.
   void finalize(std::uint32_t slot);
 
@@ -87,8 +98,23 @@ class Boundary {
     c.fill(kNone);
     return c;
   }
+  void push_incoming(std::uint32_t id);
+  void index_incoming(std::uint32_t slot);
+
   std::vector<std::uint8_t> matched_;  // scratch for add_face
+  std::vector<std::uint32_t> distinct_;
+  std::uint64_t faces_ = 0;
   std::uint32_t peak_ = 0;
+  // Vertices whose incoming list grew beyond kShortList: (to, from, position in to's list) for
+  // each of their incoming edges, so find_edge takes the first by a lower bound.
+  static constexpr std::size_t kShortList = 16;
+  struct Incoming {
+    std::uint32_t to, from, at;
+    bool operator<(const Incoming& o) const {
+      return to != o.to ? to < o.to : from != o.from ? from < o.from : at < o.at;
+    }
+  };
+  std::set<Incoming> long_lists_;
 };
 
 }  // namespace ps::streamcode

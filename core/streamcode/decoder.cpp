@@ -47,7 +47,10 @@ class Decoder {
       block_positions_ = 0;
       RangeDecoder decoder(block.stream);
       decoder_ = &decoder;
-      for (std::uint32_t op = 0; op < block.ops; ++op) decode_op();
+      for (std::uint32_t op = 0; op < block.ops; ++op) {
+        decode_op();
+        check_bytes();
+      }
       if (!decoder.consumed_exactly())
         fail("damaged: the block's " + std::to_string(block.ops) + " ops do not use exactly its " +
              std::to_string(block.stream.size()) + " coded bytes");
@@ -74,6 +77,15 @@ class Decoder {
   }
   [[noreturn]] void damaged(const std::string& what) const {
     fail("damaged: " + what + " in the block at byte " + std::to_string(block_->offset));
+  }
+
+  // Bytes past a block's end decode as zeros at no cost, so a damaged op count (or degree)
+  // would make the decoder invent ops (or corners) for as long as it says. Checked after
+  // every op and every polygon corner: the work stops a few symbols past the last real byte.
+  void check_bytes() const {
+    if (decoder_->overrun())
+      damaged("the block's " + std::to_string(block_->ops) + " ops need more than its " +
+              std::to_string(block_->stream.size()) + " coded bytes");
   }
 
   void decode_op() {
@@ -144,7 +156,7 @@ class Decoder {
   void decode_face(Op op, Op previous) {
     const std::uint32_t n = models_.degree_model().decode(*decoder_) + 3;
     models_.previous_degree = degree_class(n);
-    named_.assign(n, kNone);
+    named_.resize(n);  // every corner is named in order below, c0 first
     const auto position = [&](std::size_t j) { return boundary_.vertex(named_[j]).position; };
     std::size_t first = 0;
     if (op == kStart) {
@@ -154,6 +166,7 @@ class Decoder {
         previous_flag = old ? 1 : 0;
         if (old) named_[j] = decode_old(kStart, j);
         else named_[j] = j == 0 ? decode_new(models_.last_position, Rule::none) : decode_new(position(j - 1), Rule::delta);
+        check_bytes();
       }
       first = n;
     } else {
@@ -193,6 +206,7 @@ class Decoder {
         named_[j] = boundary_.edge(choose(boundary_.vertex(named_[j - 1]).incoming)).from;
       else
         named_[j] = decode_old(op, j);
+      check_bytes();
     }
     boundary_.add_face(named_);
     output_.resize(n);
@@ -200,10 +214,7 @@ class Decoder {
     sink_.face(output_);
     ++faces_;
     // Finalization flags, per distinct corner in cycle order.
-    distinct_.clear();
-    for (const std::uint32_t slot : named_)
-      if (std::find(distinct_.begin(), distinct_.end(), slot) == distinct_.end()) distinct_.push_back(slot);
-    for (const std::uint32_t slot : distinct_) {
+    for (const std::uint32_t slot : boundary_.distinct()) {
       if (!models_.final_model(boundary_.vertex(slot), boundary_.open_edges(slot)).decode(*decoder_)) continue;
       const std::uint64_t output = boundary_.vertex(slot).output;
       boundary_.finalize(slot);
@@ -219,7 +230,7 @@ class Decoder {
   RangeDecoder* decoder_ = nullptr;
   const Block* block_ = nullptr;
   std::uint64_t vertices_ = 0, faces_ = 0, block_positions_ = 0;
-  std::vector<std::uint32_t> named_, distinct_;
+  std::vector<std::uint32_t> named_;
   std::vector<StreamIndex> output_;
 };
 

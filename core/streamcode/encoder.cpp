@@ -128,11 +128,15 @@ class Encoder final : public StreamEncoder {
 
   void finalize(StreamIndex index) override {
     if (face_open_) {
-      for (std::size_t i = 0; i < awaiting_.size(); ++i)
-        if (awaiting_input_[i] == index && !awaiting_final_[i]) {
+      // A corner of the open face (its distinct corners carry their slot's place in awaiting_).
+      const InputVertex* corner = inputs_.find(index);
+      if (corner && corner->slot != kNone && corner->slot < awaiting_at_.size()) {
+        const std::uint32_t i = awaiting_at_[corner->slot];
+        if (i < awaiting_.size() && awaiting_[i] == corner->slot && !awaiting_final_[i]) {
           awaiting_final_[i] = 1;
           return;
         }
+      }
       close_face();
     }
     InputVertex* v = inputs_.find(index);
@@ -264,9 +268,9 @@ class Encoder final : public StreamEncoder {
     charge(&StreamCodeBits::index);
   }
 
-  void choose(const std::vector<std::uint32_t>& list, std::uint32_t id) {
+  // Which of a list's half-edges `at` is (its position, kept by the boundary: no search).
+  void choose(const std::vector<std::uint32_t>& list, std::uint32_t at) {
     if (list.size() < 2) return;
-    const auto at = static_cast<std::uint32_t>(std::find(list.begin(), list.end(), id) - list.begin());
     encoder_.encode_uniform(at, static_cast<std::uint32_t>(list.size() - 1));
     charge(&StreamCodeBits::candidates);
   }
@@ -347,14 +351,14 @@ class Encoder final : public StreamEncoder {
       charge(&StreamCodeBits::edge);
       models_.previous_edge = edge_class(symbol);
       if (symbol < kCacheSlots) {
-        choose(boundary_.vertex(s0).incoming, he);
+        choose(boundary_.vertex(s0).incoming, boundary_.edge(he).at_to);
         ++stats_.cache_hits;
       } else if (symbol < kEdgeMiss) {
-        choose(boundary_.vertex(s1).outgoing, he);
+        choose(boundary_.vertex(s1).outgoing, boundary_.edge(he).at_from);
         ++stats_.cache_hits;
       } else {
         encode_active(s0);
-        choose(boundary_.vertex(s0).incoming, he);
+        choose(boundary_.vertex(s0).incoming, boundary_.edge(he).at_to);
         ++stats_.index_codes;
       }
       named_[0] = s0;
@@ -371,7 +375,7 @@ class Encoder final : public StreamEncoder {
         ++stats_.join;
       } else {
         named_[2] = slot_of(rotated_[2]);
-        choose(boundary_.vertex(s1).incoming, boundary_.find_edge(named_[2], s1));
+        choose(boundary_.vertex(s1).incoming, boundary_.edge(boundary_.find_edge(named_[2], s1)).at_to);
         ++stats_.fill;
       }
       first = 3;
@@ -389,7 +393,7 @@ class Encoder final : public StreamEncoder {
       if (along != kNone) {
         model.encode(encoder_, kAlong);
         charge(&StreamCodeBits::next);
-        choose(boundary_.vertex(named_[j - 1]).incoming, along);
+        choose(boundary_.vertex(named_[j - 1]).incoming, boundary_.edge(along).at_to);
       } else {
         model.encode(encoder_, kOld);
         charge(&StreamCodeBits::next);
@@ -400,14 +404,12 @@ class Encoder final : public StreamEncoder {
     ++stats_.faces;
     stats_.corners += n;
     // The face's distinct corners wait for their finalization flags.
-    awaiting_.clear();
-    awaiting_input_.clear();
-    for (std::size_t j = 0; j < n; ++j) {
-      if (std::find(awaiting_.begin(), awaiting_.end(), named_[j]) != awaiting_.end()) continue;
-      awaiting_.push_back(named_[j]);
-      awaiting_input_.push_back(rotated_[j]);
-    }
+    awaiting_ = boundary_.distinct();
     awaiting_final_.assign(awaiting_.size(), 0);
+    for (std::uint32_t i = 0; i < awaiting_.size(); ++i) {
+      if (awaiting_at_.size() <= awaiting_[i]) awaiting_at_.resize(awaiting_[i] + 1, kNone);
+      awaiting_at_[awaiting_[i]] = i;
+    }
     face_open_ = true;
   }
 
@@ -422,7 +424,7 @@ class Encoder final : public StreamEncoder {
       charge(&StreamCodeBits::final);
       if (final) {
         boundary_.finalize(slot);
-        inputs_.erase(awaiting_input_[i]);
+        inputs_.erase(slot_input_[slot]);
       }
     }
     end_op();
@@ -456,7 +458,7 @@ class Encoder final : public StreamEncoder {
   std::vector<std::uint8_t> matched_;
   bool face_open_ = false;
   std::vector<std::uint32_t> awaiting_;
-  std::vector<StreamIndex> awaiting_input_;
+  std::vector<std::uint32_t> awaiting_at_;  // per boundary slot: its place in awaiting_ (checked)
   std::vector<std::uint8_t> awaiting_final_;
 };
 
