@@ -60,11 +60,25 @@ class ActiveSet {
   }
   // Counts the entries appended since the last query. With move to front most entries are
   // removed again (their vertex used once more) before any index is coded, so they never cost
-  // a tree update.
+  // a tree update. The appended entries are one run at the end, counted in one pass like the
+  // linear construction (each node passes its increase to its parent while the parent is in
+  // the run; the few chains leaving it are walked up once each): O(run + log^2) per query
+  // instead of a logarithmic update per entry.
   void flush() const {
-    for (std::size_t p = counted_; p < order_.size(); ++p)
-      if (order_[p] != kHole) bump(p, +1);
-    counted_ = order_.size();
+    const std::size_t first = counted_, end = order_.size();
+    if (first == end) return;
+    carry_.assign(end - first, 0);
+    for (std::size_t p = first; p < end; ++p) carry_[p - first] = order_[p] != kHole ? 1 : 0;
+    for (std::size_t i = first + 1; i <= end; ++i) {  // tree nodes are 1-based
+      const std::int32_t d = carry_[i - 1 - first];
+      if (d == 0) continue;
+      tree_[i - 1] += d;
+      const std::size_t parent = i + (i & (~i + 1));
+      if (parent <= end) carry_[parent - 1 - first] += d;
+      else
+        for (std::size_t j = parent; j <= tree_.size(); j += j & (~j + 1)) tree_[j - 1] += d;
+    }
+    counted_ = end;
   }
   void bump(std::size_t position, std::int32_t delta) const {
     for (std::size_t i = position + 1; i <= tree_.size(); i += i & (~i + 1)) tree_[i - 1] += delta;
@@ -82,20 +96,17 @@ class ActiveSet {
     order_.swap(kept);
     std::size_t capacity = 64;
     while (capacity < 2 * order_.size() + 2) capacity *= 2;
-    // The tree of one count per live entry, built in linear time (each node passes its sum
-    // to its parent).
+    // The tree of one count per live entry, built by the run counting of flush (linear in
+    // the live entries, not in the capacity).
     tree_.assign(capacity, 0);
-    for (std::size_t p = 0; p < order_.size(); ++p) tree_[p] = 1;
-    counted_ = order_.size();
-    for (std::size_t i = 1; i <= capacity; ++i) {
-      const std::size_t parent = i + (i & (~i + 1));
-      if (parent <= capacity) tree_[parent - 1] += tree_[i - 1];
-    }
+    counted_ = 0;
+    flush();
   }
 
   std::vector<std::uint32_t> order_;
   mutable std::vector<std::int32_t> tree_;
   mutable std::size_t counted_ = 0;  // order_ entries before this one are in the tree
+  mutable std::vector<std::int32_t> carry_;  // flush's scratch
   std::uint32_t live_ = 0;
 };
 

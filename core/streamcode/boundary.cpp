@@ -26,15 +26,9 @@ std::uint32_t Boundary::add_vertex(const Grid& position, std::uint64_t output) {
   return slot;
 }
 
-std::uint32_t Boundary::find_edge(std::uint32_t from, std::uint32_t to) const {
-  const Vertex& v = vertices_[to];
-  if (!v.indexed) {
-    for (const std::uint32_t id : v.incoming)
-      if (edges_[id].from == from) return id;
-    return kNone;
-  }
+std::uint32_t Boundary::find_indexed(std::uint32_t from, std::uint32_t to) const {
   const auto at = long_lists_.lower_bound(Incoming{to, from, 0});
-  return at != long_lists_.end() && at->to == to && at->from == from ? v.incoming[at->at] : kNone;
+  return at != long_lists_.end() && at->to == to && at->from == from ? vertices_[to].incoming[at->at] : kNone;
 }
 
 // A list that outgrows kShortList gets its index (and keeps it until its vertex is finalized).
@@ -49,8 +43,8 @@ void Boundary::push_incoming(std::uint32_t id) {
   Vertex& v = vertices_[e.to];
   e.at_to = static_cast<std::uint32_t>(v.incoming.size());
   v.incoming.push_back(id);
-  if (v.indexed) long_lists_.insert(Incoming{e.to, e.from, e.at_to});
-  else if (v.incoming.size() > kShortList) index_incoming(e.to);
+  if (v.indexed) [[unlikely]] long_lists_.insert(Incoming{e.to, e.from, e.at_to});
+  else if (v.incoming.size() > kShortList) [[unlikely]] index_incoming(e.to);
 }
 
 std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Grid& across) {
@@ -73,6 +67,15 @@ std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Gri
   return id;
 }
 
+// The index follows free_edge: `id` leaves its place in its incoming list, `last` moves there.
+void Boundary::unindex(std::uint32_t id, std::uint32_t last) {
+  const HalfEdge& e = edges_[id];
+  long_lists_.erase(Incoming{e.to, e.from, e.at_to});
+  if (last == id) return;
+  long_lists_.erase(Incoming{e.to, edges_[last].from, static_cast<std::uint32_t>(vertices_[e.to].incoming.size() - 1)});
+  long_lists_.insert(Incoming{e.to, edges_[last].from, e.at_to});
+}
+
 // Each list loses the edge by moving its last element into its place (the same order of
 // operations on both sides keeps the lists identical).
 void Boundary::free_edge(std::uint32_t id) {
@@ -86,13 +89,8 @@ void Boundary::free_edge(std::uint32_t id) {
   Vertex& to = vertices_[e.to];
   std::vector<std::uint32_t>& in = to.incoming;
   const std::uint32_t last = in.back();
-  if (to.indexed) {
-    long_lists_.erase(Incoming{e.to, e.from, e.at_to});
-    if (last != id) {
-      long_lists_.erase(Incoming{e.to, edges_[last].from, static_cast<std::uint32_t>(in.size() - 1)});
-      long_lists_.insert(Incoming{e.to, edges_[last].from, e.at_to});
-    }
-  }
+  if (to.indexed) [[unlikely]]
+    unindex(id, last);
   if (last != id) {
     in[e.at_to] = last;
     edges_[last].at_to = e.at_to;
@@ -103,19 +101,17 @@ void Boundary::free_edge(std::uint32_t id) {
 
 void Boundary::add_face(std::span<const std::uint32_t> corners) {
   const std::size_t n = corners.size();
-  matched_.assign(n, 0);
+  matched_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t a = corners[i], b = corners[(i + 1) % n];
+    const std::uint32_t a = corners[i], b = corners[i + 1 < n ? i + 1 : 0];
     const std::uint32_t id = find_edge(b, a);
-    if (id != kNone) {
-      free_edge(id);
-      matched_[i] = 1;
-    }
+    matched_[i] = id != kNone;
+    if (id != kNone) free_edge(id);
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (matched_[i]) continue;
-    const std::uint32_t a = corners[i], b = corners[(i + 1) % n];
-    new_edge(a, b, vertices_[corners[(i + n - 1) % n]].position);
+    const std::uint32_t a = corners[i], b = corners[i + 1 < n ? i + 1 : 0];
+    new_edge(a, b, vertices_[corners[i > 0 ? i - 1 : n - 1]].position);
   }
   ++faces_;
   distinct_.clear();
@@ -135,11 +131,13 @@ void Boundary::add_face(std::span<const std::uint32_t> corners) {
     active_.remove(v.active_at);
     v.active_at = active_.add(corners[i], [this](std::uint32_t moved, std::uint32_t at) { vertices_[moved].active_at = at; });
   }
-  // Move to front, last corner first so that c0 ends in slot 0.
+  // Move to front, last corner first so that c0 ends in slot 0 (the corners are usually near
+  // the front already, so the search and the shift are short).
   for (std::size_t i = n; i-- > 0;) {
     const std::uint32_t v = corners[i];
+    if (cache_[0] == v) continue;
     int at = kCacheSlots - 1;
-    for (int s = 0; s < kCacheSlots; ++s)
+    for (int s = 1; s < kCacheSlots; ++s)
       if (cache_[s] == v) {
         at = s;
         break;

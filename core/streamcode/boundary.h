@@ -57,7 +57,14 @@ class Boundary {
   // The open half-edge from -> to ending at `to`, or kNone (the first one in `to`'s list).
   // Constant time for a short list, logarithmic for a long one (an index by origin), so that
   // a fan of duplicated faces (kept, not an error) costs no scan per face.
-  std::uint32_t find_edge(std::uint32_t from, std::uint32_t to) const;
+  std::uint32_t find_edge(std::uint32_t from, std::uint32_t to) const {
+    const Vertex& v = vertices_[to];
+    if (v.indexed) [[unlikely]]
+      return find_indexed(from, to);
+    for (const std::uint32_t id : v.incoming)
+      if (edges_[id].from == from) return id;
+    return kNone;
+  }
 
   // The face (slots, in coded order) joins the mesh: each edge a -> b that runs against an
   // open half-edge b -> a closes it, every other edge becomes an open half-edge. All matches
@@ -99,6 +106,8 @@ class Boundary {
     return c;
   }
   void push_incoming(std::uint32_t id);
+  std::uint32_t find_indexed(std::uint32_t from, std::uint32_t to) const;
+  void unindex(std::uint32_t id, std::uint32_t last);
   void index_incoming(std::uint32_t slot);
 
   std::vector<std::uint8_t> matched_;  // scratch for add_face
