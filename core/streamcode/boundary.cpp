@@ -4,6 +4,7 @@
 #include "core/streamcode/boundary.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace ps::streamcode {
 
@@ -132,18 +133,16 @@ void Boundary::add_face(std::span<const std::uint32_t> corners) {
     v.active_at = active_.add(corners[i], [this](std::uint32_t moved, std::uint32_t at) { vertices_[moved].active_at = at; });
   }
   // Move to front, last corner first so that c0 ends in slot 0 (the corners are usually near
-  // the front already, so the search and the shift are short).
+  // the front already, so the pass below is short).
+  // One pass: each slot takes the entry before it until the vertex itself comes out (or the
+  // last entry falls off), so the search and the shift stop together.
   for (std::size_t i = n; i-- > 0;) {
     const std::uint32_t v = corners[i];
-    if (cache_[0] == v) continue;
-    int at = kCacheSlots - 1;
-    for (int s = 1; s < kCacheSlots; ++s)
-      if (cache_[s] == v) {
-        at = s;
-        break;
-      }
-    for (int s = at; s > 0; --s) cache_[s] = cache_[s - 1];
-    cache_[0] = v;
+    std::uint32_t carried = v;
+    for (int s = 0; s < kCacheSlots; ++s) {
+      std::swap(carried, cache_[s]);
+      if (carried == v) break;
+    }
   }
 }
 
