@@ -106,6 +106,11 @@ BlockReader::BlockReader(std::span<const std::uint8_t> bytes, std::string name)
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(header_.box.min[k]) || !std::isfinite(header_.box.max[k]) || header_.box.min[k] > header_.box.max[k])
         throw Error(source(), Location::byte(box_at), "the bounding box must be finite with min <= max");
+    // Finite corners can still be an infinite box (max - min overflows): its grid step would be
+    // infinite and every position NaN.
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(header_.box.max[k] - header_.box.min[k]))
+        throw Error(source(), Location::byte(box_at), "the bounding box's extent must be finite (max - min overflows)");
   }
   const auto vertices = cursor_.read_le<std::uint64_t>("the vertex count");
   const auto faces = cursor_.read_le<std::uint64_t>("the face count");

@@ -80,6 +80,9 @@ class Encoder final : public StreamEncoder {
       for (int k = 0; k < 3; ++k)
         if (!std::isfinite(file.box.min[k]) || !std::isfinite(file.box.max[k]) || file.box.min[k] > file.box.max[k])
           throw Error(source_, Location::none(), "the stream header's bounding box must be finite with min <= max");
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(file.box.max[k] - file.box.min[k]))
+          throw Error(source_, Location::none(), "the stream header's bounding box's extent must be finite (max - min overflows)");
       positions_ = Positions::quantized(file.box, options_.bits);
     }
     file.vertices = header.vertex_count;

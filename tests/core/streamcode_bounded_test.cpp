@@ -114,5 +114,27 @@ TEST(StreamCodeBounded, AnOpCountBeyondTheBlocksBytesStopsAtItsEnd) {
   EXPECT_LE(sink.events.size(), first.events.size() + 8);
 }
 
+// Found by fuzz_pss (UBSan: NaN converted to an integer in the grid): finite corners whose
+// extent overflows a double made the grid step infinite and every position NaN.
+TEST(StreamCodeBounded, ABoxWhoseExtentOverflowsIsRefused) {
+  streamcode::FileHeader header;
+  header.box = BoundingBox{{-1e308, 0, 0}, {1e308, 1, 1}};
+  std::vector<std::uint8_t> file = streamcode::header_bytes(header);
+  streamcode::append_end(file, 0, 0);
+  const std::vector<std::uint8_t> stored = read_bytes(data("damaged_box_extent.pss"));
+  EXPECT_EQ(file, stored);
+  test::RecordingSink sink;
+  EXPECT_EQ(test::error_of([&] { decode_stream_code(stored, "box.pss", sink); }),
+            "box.pss: byte 8: the bounding box's extent must be finite (max - min overflows)");
+  // The encoder refuses such a header too.
+  StreamHeader input;
+  input.source = "in.sma";
+  input.bounding_box = header.box;
+  std::vector<std::uint8_t> bytes;
+  const auto encoder = open_stream_encoder(bytes);
+  EXPECT_EQ(test::error_of([&] { encoder->begin(input); }),
+            "in.sma: the stream header's bounding box's extent must be finite (max - min overflows)");
+}
+
 }  // namespace
 }  // namespace ps
