@@ -4,6 +4,7 @@
 
 #include "core/streamcode/container.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -111,6 +112,11 @@ BlockReader::BlockReader(std::span<const std::uint8_t> bytes, std::string name)
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(header_.box.max[k] - header_.box.min[k]))
         throw Error(source(), Location::byte(box_at), "the bounding box's extent must be finite (max - min overflows)");
+    // A longest side so small that its grid step underflows to 0 makes an empty axis 0 / 0.
+    double longest = 0;
+    for (int k = 0; k < 3; ++k) longest = std::max(longest, header_.box.max[k] - header_.box.min[k]);
+    if (longest > 0 && longest / double((1u << header_.bits) - 1) == 0)
+      throw Error(source(), Location::byte(box_at), "the bounding box is too small for its grid (the step underflows to 0)");
   }
   const auto vertices = cursor_.read_le<std::uint64_t>("the vertex count");
   const auto faces = cursor_.read_le<std::uint64_t>("the face count");

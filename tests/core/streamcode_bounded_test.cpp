@@ -136,5 +136,17 @@ TEST(StreamCodeBounded, ABoxWhoseExtentOverflowsIsRefused) {
             "in.sma: the stream header's bounding box's extent must be finite (max - min overflows)");
 }
 
+// Found by fuzz_pss too (the same UBSan report): a box of denormal size has a grid step of 0,
+// and an empty axis then gives 0 / 0.
+TEST(StreamCodeBounded, ABoxTooSmallForItsGridIsRefused) {
+  streamcode::FileHeader header;
+  header.box = BoundingBox{{0, 0, 0}, {1e-320, 0, 0}};
+  std::vector<std::uint8_t> file = streamcode::header_bytes(header);
+  streamcode::append_end(file, 0, 0);
+  test::RecordingSink sink;
+  EXPECT_EQ(test::error_of([&] { decode_stream_code(file, "tiny.pss", sink); }),
+            "tiny.pss: byte 8: the bounding box is too small for its grid (the step underflows to 0)");
+}
+
 }  // namespace
 }  // namespace ps
