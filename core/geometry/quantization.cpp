@@ -60,7 +60,9 @@ std::uint32_t Quantization::top(int axis) const {
   } else {
     t = std::floor((max[axis] - min[axis]) / self.step() + 0.5);
   }
-  return t >= max_grid_value(bits) ? max_grid_value(bits) : t <= 0 ? 0 : static_cast<std::uint32_t>(t);
+  // !(t > 0) also catches NaN: a hostile box so small that its step underflows to 0 gives 0 / 0.
+  if (!(t > 0)) return 0;
+  return t >= max_grid_value(bits) ? max_grid_value(bits) : static_cast<std::uint32_t>(t);
 }
 
 std::uint32_t Quantization::quantize(double x, int axis) const {
@@ -75,7 +77,8 @@ std::uint32_t Quantization::quantize(double x, int axis) const {
     t = std::floor((x - min[axis]) / step() + 0.5);
   }
   const std::uint32_t limit = top(axis);
-  return t >= limit ? limit : t <= 0 ? 0 : static_cast<std::uint32_t>(t);
+  if (!(t > 0)) return 0;  // NaN as well (see top)
+  return t >= limit ? limit : static_cast<std::uint32_t>(t);
 }
 
 double Quantization::dequantize(std::uint32_t q, int axis) const { return dequantize(q, axis, step()); }

@@ -197,6 +197,16 @@ TEST(GeometryQuantization, TheGridHasTwoToTheBMinusOneStepsOverTheLongestSide) {
   EXPECT_EQ(Quantization::fit(point, 8, QuantizationConvention::polystream).step(), 1.0 / 255);
 }
 
+// A box read from a hostile file can be so small that its step underflows to 0: an empty axis
+// then gives 0 / 0. The grid values stay defined (0) instead of converting NaN to an integer.
+TEST(GeometryQuantization, ABoxWhoseStepUnderflowsGivesGridValueZero) {
+  const std::vector<std::array<double, 3>> box = {{0, 0, 0}, {1e-320, 0, 0}};
+  const Quantization grid = Quantization::fit(box, 16, QuantizationConvention::polystream);
+  EXPECT_EQ(grid.step(), 0.0);
+  EXPECT_EQ(grid.top(1), 0u);
+  EXPECT_EQ(grid.quantize(0, 1), 0u);
+}
+
 TEST(GeometryQuantization, DracoConventionRoundTripsWithinHalfAStepPlusFloatRounding) {
   const IndexedMesh mesh = generated(Shape::holes, 400, 5);
   for (const unsigned bits : {8u, 11u, 16u}) {
