@@ -29,85 +29,10 @@ struct CornerEntry {
   std::uint32_t degree = 0;  // of the face
   std::uint32_t prev = kNoVertex, next = kNoVertex;  // the cycle's neighbours of this corner
 };
-// An across slot's answer when the table cannot give it: scan the far vertex's corners.
-constexpr std::uint32_t kScan = 0xFFFFFFFEu;
-
 struct CornerIndex {
   std::vector<std::uint32_t> start;  // vertex -> first entry
   std::vector<CornerEntry> entries;
-  // Per corner c of vertex far, two across slots: 2c for the edge to the next corner (near),
-  // 2c + 1 for the edge to the previous one. Each holds the x that Planner::across_vertex(far,
-  // near, c's face) would return if x is decoded (kNoVertex: no face across), or kScan where
-  // more than one face across could answer (non-manifold edges), so the scan decides there.
-  // A vertex numbered kScan only makes its slots scan: the answer stays the scan's.
-  std::vector<std::uint32_t> across;
 };
-
-// Corners looked at around one vertex (a fan centre of a million faces would otherwise make
-// every lookup next to it linear); the same on both sides, so still deterministic.
-constexpr std::uint32_t kCornerLimit = 256;
-
-// The across slots, per vertex far at once: the faces its first kCornerLimit corners offer
-// for each neighbour near (in corner order, as the scan meets them), then every corner's two
-// slots from those. Linear in the corners; `head` maps a neighbour to its offers while one
-// vertex is filled and is cleared after it.
-void fill_across(CornerIndex& index, std::uint32_t vertex_count) {
-  struct Offers {
-    std::uint32_t near = 0, count = 0;
-    std::uint32_t face[2] = {0, 0}, x[2] = {0, 0};  // the first two, in corner order
-  };
-  index.across.assign(2 * index.entries.size(), kScan);
-  std::vector<std::uint32_t> head(vertex_count, kNoVertex);
-  std::vector<Offers> offers;
-  for (std::uint32_t far = 0; far < vertex_count; ++far) {
-    const std::uint32_t begin = index.start[far], end = index.start[far + 1];
-    const std::uint32_t searched = std::min(end, begin + kCornerLimit);
-    // What across_vertex accepts from one corner: its previous neighbour when the next one is
-    // near, else its next neighbour when the previous one is near; x differs from both ends.
-    const auto offer = [&](std::uint32_t near, std::uint32_t x, std::uint32_t face) {
-      if (x == far || x == near) return;
-      std::uint32_t& h = head[near];
-      if (h == kNoVertex) {
-        h = static_cast<std::uint32_t>(offers.size());
-        offers.push_back({near, 0, {0, 0}, {0, 0}});
-      }
-      Offers& o = offers[h];
-      if (o.count < 2) {
-        o.face[o.count] = face;
-        o.x[o.count] = x;
-      }
-      if (o.count < 3) ++o.count;
-    };
-    for (std::uint32_t e = begin; e < searched; ++e) {
-      const CornerEntry& entry = index.entries[e];
-      if (entry.degree < 3) continue;
-      offer(entry.next, entry.prev, entry.face);
-      if (entry.prev != entry.next) offer(entry.prev, entry.next, entry.face);
-    }
-    // A slot's answer: the one offer from another face, none, or kScan when the scan would
-    // have to see which of several is decoded.
-    const auto answer = [&](std::uint32_t near, std::uint32_t face) {
-      if (head[near] == kNoVertex) return kNoVertex;
-      const Offers& o = offers[head[near]];
-      if (o.count > 2) return kScan;
-      std::uint32_t x = kNoVertex;
-      for (std::uint32_t k = 0; k < o.count; ++k) {
-        if (o.face[k] == face) continue;
-        if (x != kNoVertex) return kScan;
-        x = o.x[k];
-      }
-      return x;
-    };
-    for (std::uint32_t e = begin; e < end; ++e) {
-      const CornerEntry& entry = index.entries[e];
-      if (entry.degree < 3) continue;  // rule_for never looks across from such a face
-      index.across[2 * std::size_t(entry.corner)] = answer(entry.next, entry.face);
-      index.across[2 * std::size_t(entry.corner) + 1] = answer(entry.prev, entry.face);
-    }
-    for (const Offers& o : offers) head[o.near] = kNoVertex;
-    offers.clear();
-  }
-}
 
 CornerIndex index_corners(std::uint32_t vertex_count, GeometryFaces faces) {
   CornerIndex index;
@@ -131,7 +56,6 @@ CornerIndex index_corners(std::uint32_t vertex_count, GeometryFaces faces) {
   }
   for (std::uint32_t v = vertex_count; v > 0; --v) index.start[v] = index.start[v - 1];
   index.start[0] = 0;
-  fill_across(index, vertex_count);
   return index;
 }
 
@@ -140,6 +64,10 @@ class Planner {
   // Faces up to this degree look for their best next corner (quadratic in the degree); larger
   // ones are coded in cycle order, so a hostile face of millions of corners stays linear.
   static constexpr std::uint32_t kSearchLimit = 32;
+  // Corners looked at around one vertex (a fan centre of a million faces would otherwise make
+  // every lookup next to it linear); the same on both sides, so still deterministic.
+  static constexpr std::uint32_t kCornerLimit = 256;
+
   Planner(std::uint32_t vertex_count, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit)
       : faces_(faces), index_(index_corners(vertex_count, faces)), decoded_(vertex_count, 0), visit_(visit) {}
 
@@ -156,14 +84,11 @@ class Planner {
  private:
   // Corner i + shift of the face's cycle. |shift| <= 3 here, so a few subtractions replace the
   // two divisions of a modulo (this is the planner's innermost operation).
-  static std::uint32_t corner_at(std::uint32_t face_begin, std::uint32_t n, std::uint32_t i, int shift) {
+  std::uint32_t at(std::uint32_t face_begin, std::uint32_t n, std::uint32_t i, int shift) const {
     std::int64_t k = std::int64_t(i) + shift;
     while (k < 0) k += n;
     while (k >= std::int64_t(n)) k -= n;
-    return face_begin + static_cast<std::uint32_t>(k);
-  }
-  std::uint32_t at(std::uint32_t face_begin, std::uint32_t n, std::uint32_t i, int shift) const {
-    return faces_.vertices[corner_at(face_begin, n, i, shift)];
+    return faces_.vertices[face_begin + static_cast<std::uint32_t>(k)];
   }
   bool known(std::uint32_t v) const { return decoded_[v] != 0; }
 
@@ -201,23 +126,19 @@ class Planner {
       const CornerEntry& entry = index_.entries[e];
       const std::uint32_t g = entry.face, g_n = entry.degree;
       if (g_n < 3) continue;  // no rule uses a face of fewer than three corners
-      const std::uint32_t g_begin = faces_.offsets[g], j = entry.corner - g_begin;
-      // An across candidate from the edge near-far, near next to v; `slot` is far's across
-      // slot for that edge (see CornerIndex::across).
-      const auto try_across = [&](std::uint32_t near, std::uint32_t far, std::size_t slot) {
+      // An across candidate from the edge near-far, near next to v on the given side.
+      const auto try_across = [&](std::uint32_t near, std::uint32_t far) {
         if (!known(near) || !known(far) || near == far || near == v || far == v) return;
-        std::uint32_t x = index_.across[slot];
-        if (x == kScan) x = across_vertex(far, near, g);
-        else if (x != kNoVertex && !known(x)) x = kNoVertex;
+        const std::uint32_t x = across_vertex(far, near, g);
         if (x != kNoVertex) add(across_, across, {far, x, near, 0});
       };
       if (g_n == 3) {
         // No within rule in a triangle, and its two sides name the same edge: the one from
-        // the previous corner (near) to the next (far), which is far's edge to its next.
-        if (!out.count && across < kMaxCandidates)
-          try_across(entry.prev, entry.next, 2 * std::size_t(corner_at(g_begin, 3, j, 1)));
+        // the previous corner (near) to the next (far).
+        if (!out.count && across < kMaxCandidates) try_across(entry.prev, entry.next);
         continue;
       }
+      const std::uint32_t g_begin = faces_.offsets[g], j = entry.corner - g_begin;
       for (const int side : {-1, 1}) {
         const std::uint32_t p1 = at(g_begin, g_n, j, side), p2 = at(g_begin, g_n, j, 2 * side),
                             p3 = at(g_begin, g_n, j, 3 * side);
@@ -226,10 +147,8 @@ class Planner {
         if (g_n == 4) break;  // a quad's two sides give the same parallelogram
       }
       if (out.count || across == kMaxCandidates) continue;
-      // Far two corners back (near is its next) or two ahead (near is its previous).
-      const std::uint32_t back = corner_at(g_begin, g_n, j, -2), ahead = corner_at(g_begin, g_n, j, 2);
-      try_across(entry.prev, faces_.vertices[back], 2 * std::size_t(back));
-      try_across(entry.next, faces_.vertices[ahead], 2 * std::size_t(ahead) + 1);
+      try_across(entry.prev, at(g_begin, g_n, j, -2));
+      try_across(entry.next, at(g_begin, g_n, j, 2));
     }
     if (out.count) return;
     if (across) {
