@@ -3,6 +3,7 @@
 #include "core/coding/context_mixing.h"
 
 #include <algorithm>
+#include <bit>
 
 namespace ps {
 namespace {
@@ -53,11 +54,7 @@ struct RateTable {
 };
 const RateTable kRate;
 
-std::uint32_t ceil_log2(std::uint64_t n) {
-  std::uint32_t bits = 0;
-  while (bits < 63 && (std::uint64_t(1) << bits) < n) ++bits;
-  return bits;
-}
+std::uint32_t ceil_log2(std::uint64_t n) { return n <= 1 ? 0 : static_cast<std::uint32_t>(std::bit_width(n - 1)); }
 
 }  // namespace
 
@@ -66,18 +63,17 @@ ContextMixingModel::ContextMixingModel(std::uint32_t symbol_count, std::uint32_t
     : symbol_count_(symbol_count), decisions_(decisions) {
   if (symbol_count < 2 || symbol_count > kMaxSymbols || decisions < 1 || decisions > kMaxDecisions)
     range_coder::misuse("context mixing: symbol or decision count out of range");
-  const std::uint32_t table_bits = std::clamp(ceil_log2(expected_symbols) + 1, kMinTableBits, kMaxTableBits);
+  table_bits_ = std::clamp(ceil_log2(expected_symbols) + 1, kMinTableBits, kMaxTableBits);
   const std::uint32_t symbol_bits = ceil_log2(symbol_count);
   for (std::size_t i = 0; i < kOrders.size(); ++i) {
     Order& order = orders_[i];
     // Exact when symbol_count^k contexts fit (symbol_bits * k bits bound it from above).
-    order.exact = symbol_bits * kOrders[i] <= table_bits;
+    order.exact = symbol_bits * kOrders[i] <= table_bits_;
     std::uint64_t contexts = 1;
     if (order.exact)
       for (std::uint32_t k = 0; k < kOrders[i]; ++k) contexts *= symbol_count;
     else
-      contexts = std::uint64_t(1) << table_bits;
-    order.bits = table_bits;
+      contexts = std::uint64_t(1) << table_bits_;
     order.counters.assign(static_cast<std::size_t>(contexts) * decisions, Counter{});
   }
   std::array<std::int32_t, kInputs> initial;
@@ -99,7 +95,7 @@ void ContextMixingModel::select_contexts() {
       const std::uint64_t older = k <= 16 ? 0 : older_ & ((std::uint64_t(1) << (4 * (k - 16))) - 1);
       std::uint64_t h = (newer + k) * 0x9E3779B97F4A7C15ull ^ older * 0xC2B2AE3D27D4EB4Full;
       h = (h ^ (h >> 29)) * 0xBF58476D1CE4E5B9ull;
-      index = h >> (64 - orders_[i].bits);
+      index = h >> (64 - table_bits_);
     }
     context_[i] = static_cast<std::uint32_t>(index * decisions_);
   }

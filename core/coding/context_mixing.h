@@ -57,7 +57,6 @@ class ContextMixingModel {
   };
   struct Order {
     std::vector<Counter> counters;  // contexts x decisions
-    std::uint32_t bits = 0;         // log2(contexts)
     bool exact = false;             // context index = the last k symbols in base symbol_count
   };
 
@@ -67,6 +66,7 @@ class ContextMixingModel {
   void select_contexts();
 
   std::uint32_t symbol_count_, decisions_;
+  std::uint32_t table_bits_ = 0;  // log2(contexts) of every hashed order
   std::array<Order, kOrders.size()> orders_;
   std::array<std::uint32_t, kOrders.size()> context_{};  // per order, the current context's row
   // The last 32 symbols, 4 bits each: the newest 16 in recent_ (newest lowest), then older_.
