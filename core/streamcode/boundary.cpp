@@ -61,7 +61,7 @@ std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Gri
   e.from = from;
   e.to = to;
   e.across = across;
-  std::vector<std::uint32_t>& out = vertices_[from].outgoing;
+  EdgeList& out = vertices_[from].outgoing;
   e.at_from = static_cast<std::uint32_t>(out.size());
   out.push_back(id);
   push_incoming(id);
@@ -81,14 +81,14 @@ void Boundary::unindex(std::uint32_t id, std::uint32_t last) {
 // operations on both sides keeps the lists identical).
 void Boundary::free_edge(std::uint32_t id) {
   const HalfEdge& e = edges_[id];
-  std::vector<std::uint32_t>& out = vertices_[e.from].outgoing;
+  EdgeList& out = vertices_[e.from].outgoing;
   if (e.at_from + 1 != out.size()) {
     out[e.at_from] = out.back();
     edges_[out.back()].at_from = e.at_from;
   }
   out.pop_back();
   Vertex& to = vertices_[e.to];
-  std::vector<std::uint32_t>& in = to.incoming;
+  EdgeList& in = to.incoming;
   const std::uint32_t last = in.back();
   if (to.indexed) [[unlikely]]
     unindex(id, last);

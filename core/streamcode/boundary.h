@@ -12,6 +12,8 @@
 #include <span>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "core/streamcode/active_set.h"
 
 namespace ps::streamcode {
@@ -28,6 +30,11 @@ struct HalfEdge {
   Grid across{};  // the vertex before `from` in the face that made the edge
 };
 
+// A vertex's open half-edges in one direction. Most active vertices hold one or two, so a few
+// are kept in place and only high-valence or non-manifold vertices spill to the heap: no
+// allocation and no pointer chase per face on an ordinary surface.
+using EdgeList = boost::container::small_vector<std::uint32_t, 4>;
+
 struct Vertex {
   Grid position{};
   std::uint32_t uses = 0;
@@ -35,7 +42,7 @@ struct Vertex {
   std::uint64_t output = 0;         // index in the decoded stream
   std::uint64_t face_mark = 0;      // the last face (add_face's count) that listed it as distinct
   bool indexed = false;             // its incoming edges are in Boundary::long_lists_
-  std::vector<std::uint32_t> incoming, outgoing;  // open half-edges ending / starting here
+  EdgeList incoming, outgoing;  // open half-edges ending / starting here
 };
 
 class Boundary {

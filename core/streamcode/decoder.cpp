@@ -147,7 +147,7 @@ class Decoder {
     return slot;
   }
 
-  std::uint32_t choose(const std::vector<std::uint32_t>& list) {
+  std::uint32_t choose(const EdgeList& list) {
     if (list.empty()) damaged("a boundary edge where there is none");
     if (list.size() == 1) return list[0];
     return list[decoder_->decode_uniform(static_cast<std::uint32_t>(list.size() - 1))];

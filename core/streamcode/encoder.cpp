@@ -272,7 +272,7 @@ class Encoder final : public StreamEncoder {
   }
 
   // Which of a list's half-edges `at` is (its position, kept by the boundary: no search).
-  void choose(const std::vector<std::uint32_t>& list, std::uint32_t at) {
+  void choose(const EdgeList& list, std::uint32_t at) {
     if (list.size() < 2) return;
     encoder_.encode_uniform(at, static_cast<std::uint32_t>(list.size() - 1));
     charge(&StreamCodeBits::candidates);
