@@ -39,6 +39,19 @@ class SmbWriter final : public FoldingWriter {
     bytes.append(raw, sizeof(T));
   }
 
+  // The block's next `bytes` bytes (records are written in place: one size change per record,
+  // not one append per value, on the decoder's output path).
+  char* grow(std::size_t bytes) {
+    const std::size_t at = block_.size();
+    block_.resize(at + bytes);
+    return block_.data() + at;
+  }
+  template <typename T>
+  static char* put(char* at, T value) {
+    std::memcpy(at, &value, sizeof(T));
+    return at + sizeof(T);
+  }
+
   std::int32_t header_count(const std::optional<std::uint64_t>& count, const char* what) const {
     if (!count) return -1;
     if (*count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
@@ -79,7 +92,8 @@ class SmbWriter final : public FoldingWriter {
 
   void write_vertex(const std::array<double, 3>& position) override {
     descriptor_ |= 1u << records_;
-    for (const double c : position) append<float>(block_, to_float(c, true));
+    char* at = grow(12);
+    for (const double c : position) at = put<float>(at, to_float(c, true));
     record_done();
   }
 
@@ -92,13 +106,16 @@ class SmbWriter final : public FoldingWriter {
         output().overwrite(0, &kSmbPolygonVersion, 1);
         polygons_ = true;
       }
-      append<std::int32_t>(block_, 0);
-      append<std::int32_t>(block_, static_cast<std::int32_t>(vertices.size()));
+    }
+    char* at = grow(4 * vertices.size() + (vertices.size() != 3 ? 8 : 0));
+    if (vertices.size() != 3) {
+      at = put<std::int32_t>(at, 0);
+      at = put<std::int32_t>(at, static_cast<std::int32_t>(vertices.size()));
     }
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       const auto index = finalizes[i] ? -static_cast<std::int64_t>(count - vertices[i])
                                       : static_cast<std::int64_t>(vertices[i]) + 1;
-      append<std::int32_t>(block_, static_cast<std::int32_t>(index));
+      at = put<std::int32_t>(at, static_cast<std::int32_t>(index));
     }
     record_done();
   }
