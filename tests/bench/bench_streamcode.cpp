@@ -4,6 +4,8 @@
 // encode and decode throughput (million faces per second, best of R runs), the stream width.
 //
 //   bench_streamcode [--bits B] [--runs R] FILE...
+//   bench_streamcode --decode [--runs R] FILE.pss...   decode throughput of coded files (e.g. the
+//                     100M-face benchmark's), into a sink that only counts: no output format's cost
 //
 // The degree coder row is `polystream encode --bits B` in process (encode_mesh +
 // write_coded_mesh) on the positions and faces alone. Not a test: ctest never runs it.
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/common/input.h"
 #include "core/connectivity/connectivity.h"
 #include "core/io/io.h"
 #include "core/reorder/reorder.h"
@@ -85,21 +88,55 @@ void row(const std::string& name, const std::string& order, const ps::IndexedMes
   breakdown(name, order, mesh, options);
 }
 
+// Decodes a .pss file held in memory into the counting sink (best of R runs): the decoder's
+// own throughput, without the cost of writing a mesh file or the disk.
+void decode_row(const std::string& file, int runs) {
+  const ps::InputBytes input = ps::InputBytes::open_file(file);
+  const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(input.bytes().data()),
+                                            input.bytes().size());
+  double best = 1e30;
+  ps::StreamDecodeResult result{};
+  for (int r = 0; r < runs; ++r) {
+    NullSink sink;
+    const auto start = std::chrono::steady_clock::now();
+    result = ps::decode_stream_code(bytes, file, sink);
+    best = std::min(best, seconds_since(start));
+  }
+  const std::string name = file.substr(file.find_last_of('/') + 1);
+  std::printf("| %s | %llu | %llu | %zu | %.2f | %.2f |\n", name.c_str(), static_cast<unsigned long long>(result.vertices),
+              static_cast<unsigned long long>(result.faces), bytes.size(), best,
+              double(result.faces) / best / 1e6);
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   unsigned bits = 16;
   int runs = 3;
+  bool decode_only = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--bits" && i + 1 < argc) bits = static_cast<unsigned>(std::atoi(argv[++i]));
+    if (arg == "--decode") decode_only = true;
+    else if (arg == "--bits" && i + 1 < argc) bits = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (arg == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else files.push_back(arg);
   }
   if (files.empty()) {
-    std::fprintf(stderr, "usage: bench_streamcode [--bits B] [--runs R] FILE...\n");
+    std::fprintf(stderr, "usage: bench_streamcode [--bits B] [--runs R] FILE...\n"
+                         "       bench_streamcode --decode [--runs R] FILE.pss...\n");
     return 1;
+  }
+  if (decode_only) {
+    std::printf("| file | V | F | bytes | decode s (best of %d) | dec Mf/s |\n|---|---|---|---|---|---|\n", runs);
+    try {
+      for (const std::string& file : files) decode_row(file, runs);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_streamcode: %s\n", e.what());
+      return 1;
+    }
+    return 0;
   }
   std::printf("| mesh | order | V | F | bytes | bpv | conn bpv | geom bpv | enc Mf/s | dec Mf/s | width |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
