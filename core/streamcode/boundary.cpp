@@ -124,7 +124,7 @@ void Boundary::add_face(std::span<const std::uint32_t> corners) {
       distinct_.push_back(corners[i]);
     }
   }
-  // Move to front (version 3): the face's corners become the newest entries of the active
+  // Move to front (versions 3 and 4): the face's corners become the newest entries of the active
   // order, c0 the newest, so an index codes how long ago a vertex was last used.
   for (std::size_t i = n; move_to_front && i-- > 0;) {
     Vertex& v = vertices_[corners[i]];

@@ -53,7 +53,7 @@ class Boundary {
   const HalfEdge& edge(std::uint32_t id) const { return edges_[id]; }
 
   std::uint32_t active_count() const { return active_.size(); }
-  // Version 3 (the default): add_face moves its corners to the newest end of the active order,
+  // Versions 3 and 4 (the default): add_face moves its corners to the newest end of the active order,
   // so active indices rank vertices by their last use; version 2 kept the activation order.
   bool move_to_front = true;
   // Active index: the rank of the vertex in the active order (activation or last use), and back.

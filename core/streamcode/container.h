@@ -15,9 +15,11 @@
 
 namespace ps::streamcode {
 
-// Version 3 moves a face's corners to the newest end of the active order (boundary.h); version 2
-// files (activation order) still decode.
-inline constexpr std::uint16_t kVersion = 3, kOldestVersion = 2;
+// Version 4 widens two contexts (the op's holds the previous edge symbol's class, the edge
+// symbol's the face's op; models.h). Version 3 moved a face's corners to the newest end of the
+// active order (boundary.h). Version 2 and 3 files (activation order; the narrow contexts)
+// still decode.
+inline constexpr std::uint16_t kVersion = 4, kOldestVersion = 2;
 inline constexpr std::uint32_t kMaxBlockOps = 1u << 20;
 
 struct FileHeader {

@@ -29,6 +29,7 @@ class Decoder {
         positions_(reader.header().floating ? Positions::floating(reader.header().bits)
                                             : Positions::quantized(reader.header().box, reader.header().bits)) {
     boundary_.move_to_front = reader.header().version >= 3;
+    models_.wide_contexts = reader.header().version >= 4;
   }
 
   StreamDecodeResult run() {
@@ -170,7 +171,7 @@ class Decoder {
       }
       first = n;
     } else {
-      const std::uint32_t symbol = models_.edge_model(previous).decode(*decoder_);
+      const std::uint32_t symbol = models_.edge_model(previous, op).decode(*decoder_);
       models_.previous_edge = edge_class(symbol);
       std::uint32_t he;
       if (symbol < kCacheSlots) {

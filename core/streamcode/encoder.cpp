@@ -350,7 +350,7 @@ class Encoder final : public StreamEncoder {
       const std::uint32_t symbol = cached0 >= 0 && (cached1 < 0 || cached0 <= cached1) ? static_cast<std::uint32_t>(cached0)
                                    : cached1 >= 0 ? static_cast<std::uint32_t>(kCacheSlots + cached1)
                                                   : kEdgeMiss;
-      models_.edge_model(previous).encode(encoder_, symbol);
+      models_.edge_model(previous, op).encode(encoder_, symbol);
       charge(&StreamCodeBits::edge);
       models_.previous_edge = edge_class(symbol);
       if (symbol < kCacheSlots) {

@@ -36,10 +36,16 @@ inline int degree_class(std::uint32_t degree) { return degree <= 3 ? 0 : degree 
 
 struct Models {
   Models();
-  std::vector<SymbolModel> op;             // [previous op][the op before]
+  // Version 4 (the default): the op's context also holds the previous edge symbol's class (a
+  // strip's turn says whether the next face continues it), and the edge symbol's the face's op
+  // (ADD, JOIN, FILL: a fan closing with FILL touches other slots than a strip growing by
+  // ADD). igea in its strip order: edge symbols 1.27 -> 0.90 bits per face. Versions 2-3 use
+  // the first entry of the new dimension only.
+  bool wide_contexts = true;
+  std::vector<SymbolModel> op;             // [previous op][the op before][previous edge class]
   std::vector<EscapeIntegerModel> degree;  // [previous degree class], n - 3
   BitModel old_flag[3][3];                 // START: [corner class][previous corner: new, old, none]
-  std::vector<SymbolModel> edge;           // [previous op][previous edge class]
+  std::vector<SymbolModel> edge;           // [previous op][previous edge class][op - ADD]
   std::vector<SymbolModel> cache;          // [op][corner class]
   std::vector<SymbolModel> next;           // [op][last corner?]
   BitModel final_bit[4][15];               // [min(open edges, 3)][min(uses, 14)]
@@ -56,12 +62,17 @@ struct Models {
   int previous_degree = 0;
   Grid last_position{};
 
-  SymbolModel& op_model() { return op[previous_op * kOpCount + op_before]; }
+  SymbolModel& op_model() {
+    return op[(previous_op * kOpCount + op_before) * kEdgeClasses + (wide_contexts ? previous_edge : 0)];
+  }
   void push_op(Op o) {
     op_before = previous_op;
     previous_op = o;
   }
-  SymbolModel& edge_model(Op previous) { return edge[previous * kEdgeClasses + previous_edge]; }
+  // `face_op` is ADD, JOIN or FILL (START faces have no edge symbol).
+  SymbolModel& edge_model(Op previous, Op face_op) {
+    return edge[(previous * kEdgeClasses + previous_edge) * 3 + (wide_contexts ? face_op - kAdd : 0)];
+  }
   EscapeIntegerModel& degree_model() { return degree[previous_degree]; }
   SymbolModel& cache_model(Op o, std::size_t corner) { return cache[o * 3 + corner_class(corner)]; }
   SymbolModel& next_model(Op o, bool last) { return next[o * 2 + (last ? 1 : 0)]; }

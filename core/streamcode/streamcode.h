@@ -26,15 +26,16 @@
 //
 // CODING (per operation; models in core/coding; see docs/streamcode.md for the walk-through)
 //   op        START / ADD / JOIN / FILL (faces), LONE (a vertex no face used), FINALIZE (a late
-//             finalization), in the context of the previous two ops.
+//             finalization), in the context of the previous two ops and (version 4) the
+//             previous edge symbol's class.
 //   degree    n - 3 in the context of the previous face's degree (3, 4, 5+).
 //   START     no face edge runs against a boundary half-edge. The cycle is rotated so that an
 //             old corner (already active) comes first, after a new one; per corner an old/new
 //             bit (context: corner 0/1/2+, previous bit); old corners are located.
 //   ADD/JOIN/ the cycle is rotated so that c0 -> c1 runs against a boundary half-edge c1 -> c0
 //   FILL      (and, when possible, c(n-1) -> c0 does not); that half-edge is located: c0 or c1
-//             in the cache, or c0's active index (context: previous op and the previous edge
-//             symbol's class), then the half-edge among those ending at c0 / starting at c1
+//             in the cache, or c0's active index (context: previous op, the previous edge
+//             symbol's class and, version 4, the face's op), then the half-edge among those ending at c0 / starting at c1
 //             (uniform, only when there are several). c2 is new (ADD), the
 //             origin of a boundary half-edge ending at c1 (FILL), or another old vertex (JOIN).
 //             Corners c3.. of polygons: ALONG / NEW / OLD per corner, in the same way.
@@ -54,10 +55,11 @@
 //             Correctors wrapped into each axis' range, coded by core/geometry's CorrectorCoder.
 //
 // ---------------------------------------------------------------------------------------
-// FILE FORMAT (".pss" by convention; little-endian; version 3; version 2 files, whose active
-// order was the order of activation, still decode; version 1, whose active indices shared one
-// width model, is refused; nothing was released with either)
-//   header   "PSSC", u16 version = 3 (2 read too), u8 mode = 1 (quantized) or 2
+// FILE FORMAT (".pss" by convention; little-endian; version 4; version 3 files, with the
+// narrower op and edge contexts, and version 2 files, whose active order was also the order of
+// activation, still decode; version 1, whose active indices shared one width model, is refused;
+// nothing was released with it)
+//   header   "PSSC", u16 version = 4 (2 and 3 read too), u8 mode = 1 (quantized) or 2
 //            (bounding-box-less float, core/streamcode/positions.h), u8 bits (8..24; mode 2 also 0 = lossless float32),
 //            mode 1 only: 6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
 //            (UINT64_MAX = unknown), u32 faces per block (1..2^20), u32 comment count C,

@@ -121,6 +121,9 @@ TEST(StreamCodeBounded, ABoxWhoseExtentOverflowsIsRefused) {
   header.box = BoundingBox{{-1e308, 0, 0}, {1e308, 1, 1}};
   std::vector<std::uint8_t> file = streamcode::header_bytes(header);
   streamcode::append_end(file, 0, 0);
+  if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr)
+    std::ofstream(data("damaged_box_extent.pss"), std::ios::binary)
+        .write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
   const std::vector<std::uint8_t> stored = read_bytes(data("damaged_box_extent.pss"));
   EXPECT_EQ(file, stored);
   test::RecordingSink sink;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -111,17 +112,38 @@ TEST(StreamCodeGolden, LosslessTorusDecodesBitExact) {
   test::expect_same_stream(mesh, decoded, 0);
 }
 
-// Format version 2 (activation-order indices, before move to front): the files written then
-// still decode to the same events.
-TEST(StreamCodeGolden, VersionTwoFilesStillDecode) {
-  test::RecordingSink v2, v3;
-  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand_v2.pss"), "v2.pss", v2);
-  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand.pss"), "v3.pss", v3);
-  EXPECT_EQ(v2.events, v3.events);
+// Older format versions still decode to the same events: version 3 (the narrower op and edge
+// contexts) and version 2 (also activation-order indices, before move to front).
+TEST(StreamCodeGolden, OlderVersionsStillDecode) {
+  const std::string data = std::string(POLYSTREAM_TEST_DATA) + "/streamcode/";
+  test::RecordingSink v2, v3, v4;
+  decode_stream_code(read_bytes(data + "golden_hand_v2.pss"), "v2.pss", v2);
+  decode_stream_code(read_bytes(data + "golden_hand_v3.pss"), "v3.pss", v3);
+  decode_stream_code(read_bytes(data + "golden_hand.pss"), "v4.pss", v4);
+  EXPECT_EQ(v2.events, v4.events);
+  EXPECT_EQ(v3.events, v4.events);
   const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
-  const test::DecodedStream decoded =
-      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus_v2.pss"));
-  test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
+  for (const char* old : {"golden_torus_v2.pss", "golden_torus_v3.pss"}) {
+    SCOPED_TRACE(old);
+    const test::DecodedStream decoded = test::decode_all(read_bytes(data + old));
+    test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
+  }
+}
+
+// The version-4 contexts are what the current encoder writes: the hand stream and the torus
+// differ from their version-3 bytes (the version field and the coded streams), so the goldens
+// above freeze version 4 and not a copy of version 3.
+TEST(StreamCodeGolden, CurrentVersionIsFourAndDiffersFromThree) {
+  const std::string data = std::string(POLYSTREAM_TEST_DATA) + "/streamcode/";
+  for (const char* name : {"golden_hand", "golden_torus"}) {
+    SCOPED_TRACE(name);
+    const std::vector<std::uint8_t> v4 = read_bytes(data + name + ".pss"), v3 = read_bytes(data + name + "_v3.pss");
+    ASSERT_GE(v4.size(), 6u);
+    ASSERT_GE(v3.size(), 6u);
+    EXPECT_EQ(v4[4] | v4[5] << 8, 4);
+    EXPECT_EQ(v3[4] | v3[5] << 8, 3);
+    EXPECT_FALSE(std::equal(v4.begin() + 6, v4.end(), v3.begin() + 6, v3.end()));
+  }
 }
 
 }  // namespace
