@@ -128,7 +128,7 @@ class Decoder {
 
   std::uint32_t decode_active() {
     if (boundary_.active_count() == 0) damaged("an active-vertex index with no active vertex");
-    const std::uint32_t index = decode_active_index(*decoder_, models_.index_model(), boundary_.active_count());
+    const std::uint32_t index = decode_active_index(*decoder_, models_, boundary_.active_count());
     if (index == kNone) damaged("an active-vertex index beyond the active set");
     return boundary_.active_vertex(index);
   }

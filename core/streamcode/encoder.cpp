@@ -267,7 +267,7 @@ class Encoder final : public StreamEncoder {
   }
 
   void encode_active(std::uint32_t slot) {
-    encode_active_index(encoder_, models_.index_model(), boundary_.active_index(slot), boundary_.active_count());
+    encode_active_index(encoder_, models_, boundary_.active_index(slot), boundary_.active_count());
     charge(&StreamCodeBits::index);
   }
 

@@ -20,18 +20,20 @@ namespace {
 unsigned width_of(std::uint32_t value) { return value == 0 ? 0 : 32 - static_cast<unsigned>(__builtin_clz(value)); }
 }  // namespace
 
-void encode_active_index(RangeEncoder& encoder, SymbolModel& widths, std::uint32_t index, std::uint32_t count) {
+void encode_active_index(RangeEncoder& encoder, Models& models, std::uint32_t index, std::uint32_t count) {
   const std::uint32_t d = count - 1 - index;
   const unsigned w = width_of(d);
-  widths.encode(encoder, w);
+  models.index_model().encode(encoder, w);
+  models.previous_index_width = w;
   if (w < 2) return;
   const std::uint32_t base = 1u << (w - 1);
   encoder.encode_uniform(d - base, std::min(base - 1, count - 1 - base));
 }
 
-std::uint32_t decode_active_index(RangeDecoder& decoder, SymbolModel& widths, std::uint32_t count) {
-  const unsigned w = widths.decode(decoder);
+std::uint32_t decode_active_index(RangeDecoder& decoder, Models& models, std::uint32_t count) {
+  const unsigned w = models.index_model().decode(decoder);
   if (w > width_of(count - 1)) return kNone;
+  models.previous_index_width = w;
   std::uint32_t d = w;  // 0 or 1
   if (w >= 2) {
     const std::uint32_t base = 1u << (w - 1);

@@ -37,10 +37,11 @@ inline int degree_class(std::uint32_t degree) { return degree <= 3 ? 0 : degree 
 struct Models {
   Models();
   // Version 4 (the default): the op's context also holds the previous edge symbol's class (a
-  // strip's turn says whether the next face continues it), and the edge symbol's the face's op
+  // strip's turn says whether the next face continues it), the edge symbol's the face's op
   // (ADD, JOIN, FILL: a fan closing with FILL touches other slots than a strip growing by
-  // ADD). igea in its strip order: edge symbols 1.27 -> 0.90 bits per face. Versions 2-3 use
-  // the first entry of the new dimension only.
+  // ADD), and an active index's width the previous index's width. igea in its strip order:
+  // edge symbols 1.27 -> 0.90 bits per face. Versions 2-3 use the first entry of each new
+  // dimension only.
   bool wide_contexts = true;
   std::vector<SymbolModel> op;             // [previous op][the op before][previous edge class]
   std::vector<EscapeIntegerModel> degree;  // [previous degree class], n - 3
@@ -50,9 +51,15 @@ struct Models {
   std::vector<SymbolModel> next;           // [op][last corner?]
   BitModel final_bit[4][15];               // [min(open edges, 3)][min(uses, 14)]
   BitModel lone_final;
-  // Active indices: the bit width of their distance from the newest, per op coding it.
-  std::vector<SymbolModel> index_width = std::vector<SymbolModel>(kOpCount, SymbolModel(33));
-  SymbolModel& index_model() { return index_width[previous_op]; }
+  // Active indices: the bit width of their distance from the newest, per op coding it and
+  // (version 4) the previous index's width: misses come in runs from one region of the active
+  // order (bun_zipper BFS -8 % index bits, igea -6 %).
+  static constexpr std::uint32_t kIndexWidths = 33;
+  std::vector<SymbolModel> index_width = std::vector<SymbolModel>(kOpCount * kIndexWidths, SymbolModel(kIndexWidths));
+  std::uint32_t previous_index_width = 0;
+  SymbolModel& index_model() {
+    return index_width[previous_op * kIndexWidths + (wide_contexts ? previous_index_width : 0)];
+  }
   geometry::CorrectorCoder correctors;
   // One parallelogram per position here: no spread context (core/geometry's SPREAD).
   static constexpr geometry::CorrectorCoder::Spreads kOnePrediction{};
@@ -82,10 +89,10 @@ struct Models {
 };
 
 // An active vertex by its distance from the newest end of the active set, d = count - 1 -
-// index: its bit width (adaptive), then the bits below the leading one (uniform, bounded by the
-// count), so recently activated vertices cost less than a uniform index.
-void encode_active_index(RangeEncoder& encoder, SymbolModel& widths, std::uint32_t index, std::uint32_t count);
+// index: its bit width (adaptive, Models::index_model), then the bits below the leading one
+// (uniform, bounded by the count), so recently used vertices cost less than a uniform index.
+void encode_active_index(RangeEncoder& encoder, Models& models, std::uint32_t index, std::uint32_t count);
 // kNone when the decoded width cannot occur for `count` (damaged input).
-std::uint32_t decode_active_index(RangeDecoder& decoder, SymbolModel& widths, std::uint32_t count);
+std::uint32_t decode_active_index(RangeDecoder& decoder, Models& models, std::uint32_t count);
 
 }  // namespace ps::streamcode

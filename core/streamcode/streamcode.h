@@ -43,7 +43,8 @@
 //             newest first; SMC caches the previous triangle's three) or a miss and its index
 //             in the active order (version 3: order of last use, each face's corners moved to
 //             the newest end; version 2: order of activation): the bit width of its distance
-//             from the newest end (adaptive, in the context of the op coding it),
+//             from the newest end (adaptive, in the context of the op coding it and, version
+//             4, the previous index's width),
 //             then the bits below the leading one (uniform).
 //   final     per distinct corner after the face: finalized now?, in the context (min(open
 //             boundary half-edges at it, 3), min(use count, 14)).

@@ -72,6 +72,29 @@ TEST(StreamCodeGolden, TorusDecodesFaceByFace) {
   test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
 }
 
+// An incoherent order (faces visited with a stride of 37): most corners are cache misses coded
+// by active index, so the index widths and their contexts are frozen too (the torus above is
+// coded almost entirely from the cache).
+TEST(StreamCodeGolden, ShuffledTorusFreezesActiveIndices) {
+  const IndexedMesh torus = test::generated_mesh(Shape::torus, 64);
+  IndexedMesh shuffled;
+  shuffled.positions = torus.positions;
+  const std::size_t faces = torus.face_count();
+  ASSERT_NE(faces % 37, 0u);
+  for (std::size_t i = 0; i < faces; ++i) {
+    const std::size_t f = (i * 37) % faces;
+    shuffled.add_face(std::vector<IndexedMesh::Index>(torus.face_vertices.begin() + torus.face_offsets[f],
+                                                      torus.face_vertices.begin() + torus.face_offsets[f + 1]));
+  }
+  StreamCodeStats stats;
+  const std::vector<std::uint8_t> encoded = test::encode_indexed(shuffled, {}, &stats);
+  EXPECT_GT(stats.index_codes, faces / 4);
+  check_golden("golden_torus_shuffled.pss", encoded);
+  const test::DecodedStream decoded =
+      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus_shuffled.pss"));
+  test::expect_same_stream(shuffled, decoded, test::grid_step(shuffled, 16));
+}
+
 // Mode 2 (no header box): the hand stream at 12 bits relative to the running box, and the torus
 // lossless (float32 bit-exact).
 TEST(StreamCodeGolden, BoxlessFloatModeDecodesToTheSameEvents) {
