@@ -32,24 +32,21 @@ class SmbWriter final : public FoldingWriter {
   }
 
  private:
-  template <typename T>
-  static void append(std::string& bytes, T value) {
-    char raw[sizeof(T)];
-    std::memcpy(raw, &value, sizeof(T));
-    bytes.append(raw, sizeof(T));
-  }
-
-  // The block's next `bytes` bytes (records are written in place: one size change per record,
-  // not one append per value, on the decoder's output path).
-  char* grow(std::size_t bytes) {
-    const std::size_t at = block_.size();
-    block_.resize(at + bytes);
-    return block_.data() + at;
+  // `size` more bytes at the end of `bytes`, to fill in place (a record is one size change, not
+  // one append per value: this is the streaming decoder's output path).
+  static char* grow(std::string& bytes, std::size_t size) {
+    const std::size_t at = bytes.size();
+    bytes.resize(at + size);
+    return bytes.data() + at;
   }
   template <typename T>
   static char* put(char* at, T value) {
     std::memcpy(at, &value, sizeof(T));
     return at + sizeof(T);
+  }
+  template <typename T>
+  static void append(std::string& bytes, T value) {
+    put(grow(bytes, sizeof(T)), value);
   }
 
   std::int32_t header_count(const std::optional<std::uint64_t>& count, const char* what) const {
@@ -92,14 +89,15 @@ class SmbWriter final : public FoldingWriter {
 
   void write_vertex(const std::array<double, 3>& position) override {
     descriptor_ |= 1u << records_;
-    char* at = grow(12);
+    char* at = grow(block_, 12);
     for (const double c : position) at = put<float>(at, to_float(c, true));
     record_done();
   }
 
   void write_face(std::span<const StreamIndex> vertices, std::span<const std::uint8_t> finalizes) override {
     const std::uint64_t count = vertices_written();
-    if (vertices.size() != 3) {
+    const bool polygon = vertices.size() != 3;  // a polygon record: 0, then the corner count
+    if (polygon) {
       if (vertices.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
         fail("a face too large for SMB");
       if (!polygons_) {
@@ -107,8 +105,8 @@ class SmbWriter final : public FoldingWriter {
         polygons_ = true;
       }
     }
-    char* at = grow(4 * vertices.size() + (vertices.size() != 3 ? 8 : 0));
-    if (vertices.size() != 3) {
+    char* at = grow(block_, 4 * vertices.size() + (polygon ? 8 : 0));
+    if (polygon) {
       at = put<std::int32_t>(at, 0);
       at = put<std::int32_t>(at, static_cast<std::int32_t>(vertices.size()));
     }

@@ -35,9 +35,10 @@
 //   ADD/JOIN/ the cycle is rotated so that c0 -> c1 runs against a boundary half-edge c1 -> c0
 //   FILL      (and, when possible, c(n-1) -> c0 does not); that half-edge is located: c0 or c1
 //             in the cache, or c0's active index (context: previous op, the previous edge
-//             symbol's class and, version 4, the face's op), then the half-edge among those ending at c0 / starting at c1
-//             (uniform, only when there are several). c2 is new (ADD), the
-//             origin of a boundary half-edge ending at c1 (FILL), or another old vertex (JOIN).
+//             symbol's class and, version 4, the face's op), then the half-edge among those
+//             ending at c0 / starting at c1 (uniform, only when there are several). c2 is
+//             new (ADD), the origin of a boundary half-edge ending at c1 (FILL), or another old
+//             vertex (JOIN).
 //             Corners c3.. of polygons: ALONG / NEW / OLD per corner, in the same way.
 //   locate    an old vertex: one of 16 cache slots (the most recently used active vertices,
 //             newest first; SMC caches the previous triangle's three) or a miss and its index

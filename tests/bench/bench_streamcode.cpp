@@ -14,11 +14,11 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/common/error.h"
-#include "core/common/input.h"
 #include "core/connectivity/connectivity.h"
 #include "core/io/io.h"
 #include "core/reorder/reorder.h"
@@ -88,23 +88,20 @@ void row(const std::string& name, const std::string& order, const ps::IndexedMes
   breakdown(name, order, mesh, options);
 }
 
-// Decodes a .pss file held in memory into the counting sink (best of R runs): the decoder's
+// Decodes a mapped .pss file into the counting sink (best of R runs): the decoder's
 // own throughput, without the cost of writing a mesh file or the disk.
 void decode_row(const std::string& file, int runs) {
-  const ps::InputBytes input = ps::InputBytes::open_file(file);
-  const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(input.bytes().data()),
-                                            input.bytes().size());
   double best = 1e30;
   ps::StreamDecodeResult result{};
   for (int r = 0; r < runs; ++r) {
     NullSink sink;
     const auto start = std::chrono::steady_clock::now();
-    result = ps::decode_stream_code(bytes, file, sink);
+    result = ps::decode_stream_code_file(file, sink);  // mapped; after the first run from the page cache
     best = std::min(best, seconds_since(start));
   }
   const std::string name = file.substr(file.find_last_of('/') + 1);
-  std::printf("| %s | %llu | %llu | %zu | %.2f | %.2f |\n", name.c_str(), static_cast<unsigned long long>(result.vertices),
-              static_cast<unsigned long long>(result.faces), bytes.size(), best,
+  std::printf("| %s | %llu | %llu | %llu | %.2f | %.2f |\n", name.c_str(), static_cast<unsigned long long>(result.vertices),
+              static_cast<unsigned long long>(result.faces), static_cast<unsigned long long>(std::filesystem::file_size(file)), best,
               double(result.faces) / best / 1e6);
   std::fflush(stdout);
 }

@@ -1,9 +1,9 @@
 // The prediction plan (core/geometry/prediction.cpp) frozen on meshes that reach its corner
 // cases: edges with three or more faces, faces that repeat a vertex, faces of one and two
 // corners, vertices with more than the 256 corners the searches look at. Encoder and decoder
-// both build this plan, so any change in it changes the bitstream; the hashes below were
-// taken from the planner that scanned the corners around the far vertex for every across
-// lookup, before the table of faces across each edge replaced that scan.
+// both build this plan, so any change in it changes the bitstream. The hashes were taken from
+// the planner that scans the corners around the far vertex for every across lookup; a table of
+// the faces across each edge (tried and reverted, core/geometry/README.md) gave the same plans.
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // an intended format change, which must also bump the version).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
@@ -19,8 +19,10 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+std::string golden(const std::string& name) { return std::string(POLYSTREAM_TEST_DATA) + "/streamcode/" + name; }
+
 void check_golden(const std::string& name, const std::vector<std::uint8_t>& encoded) {
-  const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/streamcode/" + name;
+  const std::string path = golden(name);
   if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr)
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
   const std::vector<std::uint8_t> golden = read_bytes(path);
@@ -47,7 +49,7 @@ TEST(StreamCodeGolden, HandMadeStreamDecodesToTheSameEvents) {
   }
   check_golden("golden_hand.pss", encoded);
   test::RecordingSink decoded;
-  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand.pss"), "golden_hand.pss",
+  decode_stream_code(read_bytes(golden("golden_hand.pss")), "golden_hand.pss",
                      decoded);
   EXPECT_EQ(decoded.header.comments, header.comments);
   // Renumbered in order of first use; flags follow their face in its cycle's order; the unused
@@ -68,7 +70,7 @@ TEST(StreamCodeGolden, TorusDecodesFaceByFace) {
   const std::vector<std::uint8_t> encoded = test::encode_indexed(mesh, options);
   check_golden("golden_torus.pss", encoded);
   const test::DecodedStream decoded =
-      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus.pss"));
+      test::decode_all(read_bytes(golden("golden_torus.pss")));
   test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
 }
 
@@ -81,17 +83,13 @@ TEST(StreamCodeGolden, ShuffledTorusFreezesActiveIndices) {
   shuffled.positions = torus.positions;
   const std::size_t faces = torus.face_count();
   ASSERT_NE(faces % 37, 0u);
-  for (std::size_t i = 0; i < faces; ++i) {
-    const std::size_t f = (i * 37) % faces;
-    shuffled.add_face(std::vector<IndexedMesh::Index>(torus.face_vertices.begin() + torus.face_offsets[f],
-                                                      torus.face_vertices.begin() + torus.face_offsets[f + 1]));
-  }
+  for (std::size_t i = 0; i < faces; ++i) shuffled.add_face(torus.face((i * 37) % faces));
   StreamCodeStats stats;
   const std::vector<std::uint8_t> encoded = test::encode_indexed(shuffled, {}, &stats);
   EXPECT_GT(stats.index_codes, faces / 4);
   check_golden("golden_torus_shuffled.pss", encoded);
   const test::DecodedStream decoded =
-      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus_shuffled.pss"));
+      test::decode_all(read_bytes(golden("golden_torus_shuffled.pss")));
   test::expect_same_stream(shuffled, decoded, test::grid_step(shuffled, 16));
 }
 
@@ -109,7 +107,7 @@ TEST(StreamCodeGolden, BoxlessFloatModeDecodesToTheSameEvents) {
   }
   check_golden("golden_hand_float.pss", encoded);
   test::RecordingSink decoded;
-  decode_stream_code(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_hand_float.pss"),
+  decode_stream_code(read_bytes(golden("golden_hand_float.pss")),
                      "golden_hand_float.pss", decoded);
   // The first vertices are exact (the running box is still empty or small); the later ones on
   // steps of 2^(floor(log2 300) + 1 - 12) = 1/8 at most, here exact too (integers).
@@ -131,24 +129,23 @@ TEST(StreamCodeGolden, LosslessTorusDecodesBitExact) {
   const std::vector<std::uint8_t> encoded = test::encode_indexed(mesh, options);
   check_golden("golden_torus_lossless.pss", encoded);
   const test::DecodedStream decoded =
-      test::decode_all(read_bytes(std::string(POLYSTREAM_TEST_DATA) + "/streamcode/golden_torus_lossless.pss"));
+      test::decode_all(read_bytes(golden("golden_torus_lossless.pss")));
   test::expect_same_stream(mesh, decoded, 0);
 }
 
 // Older format versions still decode to the same events: version 3 (the narrower op and edge
 // contexts) and version 2 (also activation-order indices, before move to front).
 TEST(StreamCodeGolden, OlderVersionsStillDecode) {
-  const std::string data = std::string(POLYSTREAM_TEST_DATA) + "/streamcode/";
   test::RecordingSink v2, v3, v4;
-  decode_stream_code(read_bytes(data + "golden_hand_v2.pss"), "v2.pss", v2);
-  decode_stream_code(read_bytes(data + "golden_hand_v3.pss"), "v3.pss", v3);
-  decode_stream_code(read_bytes(data + "golden_hand.pss"), "v4.pss", v4);
+  decode_stream_code(read_bytes(golden("golden_hand_v2.pss")), "v2.pss", v2);
+  decode_stream_code(read_bytes(golden("golden_hand_v3.pss")), "v3.pss", v3);
+  decode_stream_code(read_bytes(golden("golden_hand.pss")), "v4.pss", v4);
   EXPECT_EQ(v2.events, v4.events);
   EXPECT_EQ(v3.events, v4.events);
   const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
   for (const char* old : {"golden_torus_v2.pss", "golden_torus_v3.pss"}) {
     SCOPED_TRACE(old);
-    const test::DecodedStream decoded = test::decode_all(read_bytes(data + old));
+    const test::DecodedStream decoded = test::decode_all(read_bytes(golden(old)));
     test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
   }
 }
@@ -157,10 +154,9 @@ TEST(StreamCodeGolden, OlderVersionsStillDecode) {
 // differ from their version-3 bytes (the version field and the coded streams), so the goldens
 // above freeze version 4 and not a copy of version 3.
 TEST(StreamCodeGolden, CurrentVersionIsFourAndDiffersFromThree) {
-  const std::string data = std::string(POLYSTREAM_TEST_DATA) + "/streamcode/";
-  for (const char* name : {"golden_hand", "golden_torus"}) {
+  for (const std::string name : {"golden_hand", "golden_torus"}) {
     SCOPED_TRACE(name);
-    const std::vector<std::uint8_t> v4 = read_bytes(data + name + ".pss"), v3 = read_bytes(data + name + "_v3.pss");
+    const std::vector<std::uint8_t> v4 = read_bytes(golden(name + ".pss")), v3 = read_bytes(golden(name + "_v3.pss"));
     ASSERT_GE(v4.size(), 6u);
     ASSERT_GE(v3.size(), 6u);
     EXPECT_EQ(v4[4] | v4[5] << 8, 4);
