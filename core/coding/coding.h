@@ -12,6 +12,7 @@
 //   ContextMixingModel            binary decisions predicted from orders 1-24 of a symbol
 //                                 history, mixed (context mixing)
 //   EscapeIntegerModel            variable-size integers with escape coding
+//   LazyModelTable                a table of models made on first use (wide contexts)
 //
 // Typical use:
 //   RangeEncoder encoder;
@@ -36,5 +37,6 @@
 #include "core/coding/context_mixing.h"
 #include "core/coding/context_model.h"
 #include "core/coding/integer_model.h"
+#include "core/coding/lazy_model_table.h"
 #include "core/coding/range_coder.h"
 #include "core/coding/symbol_model.h"

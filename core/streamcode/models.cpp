@@ -9,9 +9,7 @@
 namespace ps::streamcode {
 
 Models::Models() {
-  op.assign(kOpCount * kOpCount * kEdgeClasses, SymbolModel(kOpCount));
   degree.assign(3, EscapeIntegerModel(16, kMaxDegree - 3));
-  edge.assign(kOpCount * kEdgeClasses * 3, SymbolModel(kEdgeMiss + 1));
   cache.assign(4 * 3, SymbolModel(kCacheMiss + 1));
   next.assign(4 * 2, SymbolModel(kNextCount));
 }

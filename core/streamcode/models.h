@@ -43,10 +43,13 @@ struct Models {
   // edge symbols 1.27 -> 0.90 bits per face. Versions 2-3 use the first entry of each new
   // dimension only.
   bool wide_contexts = true;
-  std::vector<SymbolModel> op;             // [previous op][the op before][previous edge class]
+  // The wide tables are made on first use (core/coding's LazyModelTable): a stream uses a few.
+  // [previous op][the op before][previous edge class]
+  LazyModelTable<SymbolModel> op{kOpCount * kOpCount * kEdgeClasses, SymbolModel(kOpCount)};
   std::vector<EscapeIntegerModel> degree;  // [previous degree class], n - 3
   BitModel old_flag[3][3];                 // START: [corner class][previous corner: new, old, none]
-  std::vector<SymbolModel> edge;           // [previous op][previous edge class][op - ADD]
+  // [previous op][previous edge class][op - ADD]
+  LazyModelTable<SymbolModel> edge{kOpCount * kEdgeClasses * 3, SymbolModel(kEdgeMiss + 1)};
   std::vector<SymbolModel> cache;          // [op][corner class]
   std::vector<SymbolModel> next;           // [op][last corner?]
   BitModel final_bit[4][15];               // [min(open edges, 3)][min(uses, 14)]
@@ -55,7 +58,7 @@ struct Models {
   // (version 4) the previous index's width: misses come in runs from one region of the active
   // order (bun_zipper BFS -8 % index bits, igea -6 %).
   static constexpr std::uint32_t kIndexWidths = 33;
-  std::vector<SymbolModel> index_width = std::vector<SymbolModel>(kOpCount * kIndexWidths, SymbolModel(kIndexWidths));
+  LazyModelTable<SymbolModel> index_width{kOpCount * kIndexWidths, SymbolModel(kIndexWidths)};
   std::uint32_t previous_index_width = 0;
   SymbolModel& index_model() {
     return index_width[previous_op * kIndexWidths + (wide_contexts ? previous_index_width : 0)];

@@ -394,6 +394,25 @@ TEST(EscapeIntegerModel, SmallValuesAdaptAndLargeOnesCostAboutTheirWidth) {
   EXPECT_LT(cost, 29.0 + std::log2(10017.0) + std::log2(34.0) + 0.01);
 }
 
+TEST(LazyModelTable, ASlotMadeLateCodesLikeAFreshModelAndSlotsAreIndependent) {
+  // The streaming coder's format rests on this: a model made on first use, after others have
+  // adapted, behaves like one made at the start.
+  LazyModelTable<SymbolModel> table(3, SymbolModel(5));
+  SymbolModel fresh(5);
+  RangeEncoder lazy_encoder, eager_encoder;
+  for (std::uint32_t i = 0; i < 200; ++i) table[0].encode(lazy_encoder, i % 2);  // slot 0 adapts
+  for (std::uint32_t i = 0; i < 50; ++i) {
+    table[2].encode(lazy_encoder, (i * 7) % 5);
+    fresh.encode(eager_encoder, (i * 7) % 5);
+  }
+  for (std::uint32_t symbol = 0; symbol < 5; ++symbol)
+    EXPECT_DOUBLE_EQ(table[2].probability(symbol), fresh.probability(symbol)) << symbol;
+  EXPECT_GT(table[0].probability(0), fresh.probability(0));  // slot 0 learned its own symbols
+  EXPECT_DOUBLE_EQ(table[1].probability(0), SymbolModel(5).probability(0));  // slot 1: never used
+  EXPECT_EQ(table.size(), 3u);
+  EXPECT_THROW(table[3], std::out_of_range);
+}
+
 TEST(Coding, MisuseThrowsLogicErrorInEveryBuild) {
   RangeEncoder encoder;
   SymbolModel model(4);
