@@ -18,11 +18,13 @@
 //     the positions quantized to the same grid (uint16 x 4, or uint32 x 3 above 16 bits);
 //     meant to be followed by a general-purpose compressor, which is not applied here;
 // and the encode and decode times of Draco level 10 and meshoptimizer divided by ours (best
-// of several runs, > 1 means Polystream is faster). Table 3 checks that the `draco`
-// quantization convention is Draco's grid: the set of positions Draco decodes equals the set
-// Polystream decodes with that convention (bit for bit, as floats), on meshes whose
-// positions are all referenced (Draco drops the others, which changes its box). Every Polystream decode is checked to be
-// within half a step (plus rounding) of the input. POLYSTREAM_BENCH_NO_TIMING=1 prints sizes only.
+// of several runs, > 1 means Polystream is faster). Table 3, for meshes with positions no face
+// references (Draco drops them, Polystream keeps them): both coders on the mesh without them,
+// the same content. Table 4 checks that the `draco` quantization convention is Draco's grid:
+// the set of positions Draco decodes equals the set Polystream decodes with that convention
+// (bit for bit, as floats), on meshes whose positions are all referenced (Draco's dropping the
+// others changes its box). Every Polystream decode is checked to be within half a step (plus
+// rounding) of the input. POLYSTREAM_BENCH_NO_TIMING=1 prints sizes only.
 
 #include <meshoptimizer.h>
 
@@ -262,6 +264,27 @@ int main(int argc, char** argv) {
                   100.0 * ratio(double(ours.bytes), double(meshopt.bytes)),
                   ratio(draco10.encode_seconds, ours.encode_seconds), ratio(draco10.decode_seconds, ours.decode_seconds),
                   ratio(meshopt.encode_seconds, ours.encode_seconds), ratio(meshopt.decode_seconds, ours.decode_seconds));
+    }
+  }
+
+  // Draco codes the referenced positions only, so where a mesh has others the table above
+  // compares different content; this one compares the same (both sides on the referenced ones).
+  bool header = false;
+  for (const auto& [path, decorated] : meshes) {
+    const IndexedMesh mesh = bench::referenced_only(positions_and_faces(decorated));
+    const std::size_t dropped = decorated.vertex_count() - mesh.vertex_count();
+    if (dropped == 0) continue;
+    if (!header) {
+      std::printf("\nThe same content as Draco's: meshes with unreferenced positions, coded without them on both sides\n");
+      std::printf("%-20s %4s %9s | %9s | %9s %7s\n", "mesh", "bits", "dropped", "polystrm", "draco-10", "ours/");
+      header = true;
+    }
+    const std::unique_ptr<draco::Mesh> dmesh = draco_mesh(mesh, fan_triangles(mesh));
+    for (const unsigned bits : {10u, 12u, 14u, 16u}) {
+      const Measured ours = measure_polystream(mesh, bits, false, path);
+      const Measured draco10 = measure_draco(*dmesh, bits, 0, false);
+      std::printf("%-20s %4u %9zu | %9zu | %9zu %6.1f%%\n", stem(path).c_str(), bits, dropped, ours.bytes, draco10.bytes,
+                  100.0 * double(ours.bytes) / double(std::max<std::size_t>(1, draco10.bytes)));
     }
   }
 

@@ -39,6 +39,22 @@ inline IndexedMesh positions_and_faces(const IndexedMesh& mesh) {
   return bare;
 }
 
+// The positions and faces Draco's mesh encoders code: positions no face references are dropped
+// (Polystream keeps them). The others keep their relative order; faces are renumbered.
+inline IndexedMesh referenced_only(const IndexedMesh& mesh) {
+  std::vector<std::uint32_t> renumbered(mesh.vertex_count(), ~std::uint32_t(0));
+  for (const auto v : mesh.face_vertices) renumbered[v] = 0;
+  IndexedMesh kept = positions_and_faces(mesh);
+  kept.positions.clear();
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    if (renumbered[v] == 0) {
+      renumbered[v] = static_cast<std::uint32_t>(kept.positions.size());
+      kept.positions.push_back(mesh.positions[v]);
+    }
+  for (auto& v : kept.face_vertices) v = renumbered[v];
+  return kept;
+}
+
 inline std::unique_ptr<draco::Mesh> draco_mesh(const IndexedMesh& mesh, const std::vector<std::uint32_t>& triangles) {
   draco::TriangleSoupMeshBuilder builder;
   builder.Start(static_cast<int>(triangles.size() / 3));
