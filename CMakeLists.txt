@@ -17,6 +17,16 @@ option(POLYSTREAM_WERROR "Treat warnings as errors" OFF)
 option(POLYSTREAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(POLYSTREAM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# GCC 12.2 (Debian 12's compiler) at -O3 miscompiles double -> float -> double roundings that
+# its SLP vectorizer pairs: in `for (double& x : p) x = static_cast<float>(x);` over a
+# std::array<double, 3>, two of the three coordinates come out unrounded (seen December 2026;
+# -O2 and -O3 -fno-tree-slp-vectorize are right). Polystream rounds to float on purpose (lossless
+# float32 positions, the Draco quantization convention, the streaming coder's float mode), so
+# that vectorizer stays off for GCC; GeometryCoding.ForcedFloat32RoundsDoubleInput fails without.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
+
 # Warnings for our own targets only (never for third-party headers).
 set(POLYSTREAM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(POLYSTREAM_WERROR)
@@ -62,6 +72,7 @@ find_package(OpenVDB REQUIRED COMPONENTS openvdb)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED)
 find_package(meshoptimizer REQUIRED)
+find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)

@@ -97,7 +97,8 @@ int encode(const EncodeOptions& options) {
                                                                                     : "float64";
     report["within_share"] = stats.geometry.within_share();
     report["predictions"] = {{"within", stats.geometry.within}, {"across", stats.geometry.across},
-                             {"delta", stats.geometry.delta}, {"none", stats.geometry.none}};
+                             {"delta", stats.geometry.delta}, {"none", stats.geometry.none},
+                             {"near", stats.geometry.near}};
     report["selections"] = {{"coded", stats.geometry.selections}, {"subsets", stats.geometry.subsets}};
     report["attribute_bytes"] = coded.attributes.size();
     report["total_bytes"] = bytes.size();

@@ -36,6 +36,7 @@ CompressionOrder compression_order(const IndexedMesh& mesh, const ConnectivityOp
   }
   for (std::uint32_t v = 0; v < position_count; ++v)
     if (!seen[v]) order.vertices.push_back(v);
+  sort_free_positions(mesh, options.geometry, order.vertices);
 
   order.faces.reserve(mesh.face_count());
   order.rotations.reserve(mesh.face_count());

@@ -142,10 +142,13 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source = {}, 
 // a layout of its own): which input element each decoded element is, for decode_mesh without
 // keep_order. faces[i] is the input face of decoded face i (traversed faces, then the set-aside
 // ones in input order); vertices[j] the input vertex of decoded vertex j (first reference along
-// the decoded cycles, then the unreferenced ones); rotations[i] where face i's input first corner
-// is in its decoded cycle (decoded cycle[(k + rotations[i]) % n] is input corner k). Runs the
-// same traversal as encode_mesh (options.keep_order and positions do not matter) without keeping
-// its bits. Throws as encode_mesh does.
+// the decoded cycles, then the others in input order, except that those no face references
+// swap places among themselves to be sorted by the decoded index of their nearest referenced
+// position when quantized: core/geometry's free_position_order); rotations[i] where face
+// i's input first corner is in its decoded cycle (decoded cycle[(k + rotations[i]) % n] is input
+// corner k). Runs the same traversal as encode_mesh (options.keep_order does not matter; the
+// positions and options.geometry only order the unreferenced vertices) without keeping its
+// bits. Throws as encode_mesh does.
 struct CompressionOrder {
   std::vector<std::uint32_t> faces;
   std::vector<std::uint32_t> vertices;

@@ -20,6 +20,8 @@
 #include "core/coding/coding.h"
 #include "core/common/error.h"
 #include "core/connectivity/surface_complex.h"
+#include "core/geometry/geometry.h"
+#include "core/mesh/mesh.h"
 #include "core/trace/trace.h"
 
 namespace ps {
@@ -98,6 +100,12 @@ DecodedTraversal decode_edgebreaker(RangeDecoder& decoder, const TraversalLimits
 // Numbers vertices by first reference along the cycles: returns the vertices in that order
 // (canonical -> input vertex) and rewrites the cycles in canonical numbers.
 std::vector<std::uint32_t> renumber_by_first_reference(FaceCycles& faces, std::uint32_t vertex_count);
+
+// Reorders the positions no face references within decoded_to_input (decoded position -> input
+// vertex) the way core/geometry codes them cheapest (free_position_order): encode_mesh and
+// compression_order share it, so both give the same decoded order. No-op without such positions.
+void sort_free_positions(const IndexedMesh& mesh, const GeometryOptions& options,
+                         std::vector<std::uint32_t>& decoded_to_input);
 
 // original_of[c]: the input position of decoded (canonical) cut vertex c. Returns the
 // positions in decoded order (the new ones, in order of first appearance).

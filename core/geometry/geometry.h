@@ -42,6 +42,16 @@
 //           after, else the first decoded corner of the cycle.
 //   NONE    nothing of the face is decoded (a component's start) or the vertex is in no face:
 //           the previously coded position (the grid origin for the very first).
+//   NEAR    (revision 2, quantized) a position in no face: a position coded before it, which
+//           the encoder names (its nearest position that is in a face). Each free position
+//           starts with an adaptive bit: NEAR, or NONE as above. NEAR's reference r is coded as
+//           z = zigzag(r - r') (r' the previous NEAR reference, 0 at first; zigzag(x) = 2x for
+//           x >= 0, -2x - 1 below): the bit width of z (adaptive, 34 symbols), then the bits
+//           below its leading one, raw. r must be a position decoded before (damaged input
+//           otherwise). The prediction is r's grid value; NEAR has its own corrector models.
+//           Encoders use NEAR where its estimated cost (widths of z and of the correctors) is
+//           below NONE's, and order the free positions by their nearest referenced position
+//           (free_position_order) so that z is small.
 // WITHIN and ACROSS average every prediction of their kind found (at most 4, faces in order;
 // only the first 256 faces around a vertex are looked at, for bounded work). SELECTION
 // (quantized mode; after Draco's constrained multi-parallelogram): when an ACROSS vertex has
@@ -78,7 +88,9 @@
 // SECTION BYTES (one section of the PSCM container, version 2; little-endian):
 //   u8 mode (low 4 bits: 1 quantized, 2 lossless float32, 3 raw float64; high 4 bits: the
 //      corrector contexts' revision, 0 without spreads (files written before December 2026),
-//      1 as described above; always 0 for raw float64);
+//      1 as described above without NEAR, 2 with NEAR (quantized only); encoders write 2 when
+//      some position is in no face and 1 otherwise, where the two are the same bytes; always 0
+//      for raw float64);
 //   quantized only: u8 bits, u8 convention (1 polystream, 2 draco), 6 x f64 (min xyz, max xyz);
 //   then the range-coded correctors (modes 1, 2) or the raw doubles (mode 3) to the end.
 
@@ -121,7 +133,8 @@ struct Quantization {
 struct CodedGeometry {
   enum class Mode : std::uint8_t { quantized = 1, float32 = 2, float64 = 3 };
   // Which corrector contexts the stream uses (SECTION BYTES above); encoders write the latest.
-  static constexpr std::uint8_t kLatestRevision = 1;
+  static constexpr std::uint8_t kLatestRevision = 2;
+  static constexpr std::uint8_t kNearRevision = 2;  // NEAR for free positions (quantized only)
   Mode mode = Mode::quantized;
   std::uint8_t revision = kLatestRevision;  // modes 1 and 2
   Quantization quantization;          // quantized only
@@ -131,11 +144,11 @@ struct CodedGeometry {
 
 // Per prediction rule: how many vertices used it. Bits are the range coder's exact costs.
 struct GeometryStats {
-  std::uint64_t within = 0, across = 0, delta = 0, none = 0;
+  std::uint64_t within = 0, across = 0, delta = 0, none = 0, near = 0;
   // SELECTION: vertices whose subset was coded, and those of them not averaging every candidate.
   std::uint64_t selections = 0, subsets = 0;
   double bits = 0;  // 8 * section bytes
-  std::uint64_t vertices() const { return within + across + delta + none; }
+  std::uint64_t vertices() const { return within + across + delta + none + near; }
   double within_share() const { return vertices() ? double(within) / double(vertices()) : 0.0; }
 };
 
@@ -149,6 +162,14 @@ struct GeometryFaces {
 // Codes `positions` (decoded order). lossless with non-float input codes raw float64.
 CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, GeometryFaces faces,
                               const GeometryOptions& options, GeometryStats* stats = nullptr);
+
+// The decoded order that codes the free positions (in no face) cheapest: sorted by the index of
+// their nearest referenced position (NEAR above; ties keep their order), the others unmoved.
+// `positions` in decoded order; result[j] is the index of `positions` to put at j. Empty when
+// there is nothing to sort (no free position, lossless, or a grid cannot be fitted: then
+// encode_geometry reports why).
+std::vector<std::uint32_t> free_position_order(std::span<const std::array<double, 3>> positions, GeometryFaces faces,
+                                               const GeometryOptions& options);
 
 // Decodes `vertex_count` positions. Damaged streams end in ps::Error naming `source` and the
 // byte offset (`stream_offset` is where the stream starts in the file), never a crash. The

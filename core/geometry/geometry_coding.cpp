@@ -6,11 +6,14 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include "core/common/error.h"
 #include "core/common/input.h"
 #include "core/geometry/corrector_coder.h"
+#include "core/geometry/free_positions.h"
 #include "core/geometry/geometry.h"
 #include "core/geometry/prediction.h"
 
@@ -19,6 +22,7 @@ namespace {
 
 using geometry::CorrectorCoder;
 using geometry::PlannedVertex;
+using geometry::ReferenceCoder;
 using geometry::Rule;
 
 // A valid stream spends at least 3 symbols per position in 32-symbol models whose every symbol
@@ -100,6 +104,13 @@ std::int64_t wrapped_corrector(std::int64_t actual, std::int64_t prediction, std
   return d;
 }
 
+// The sum of the correctors' bit widths: the encoder's estimate of their cost.
+int corrector_widths(const std::array<std::int64_t, 3>& d) {
+  int widths = 0;
+  for (const std::int64_t x : d) widths += static_cast<int>(std::bit_width(static_cast<std::uint64_t>(x < 0 ? -x : x)));
+  return widths;
+}
+
 // The encoder's choice of candidates when it may choose (CorrectorCoder::selectable): the
 // subset whose correctors are shortest (sum of bit widths; ties: the most candidates first,
 // then the lowest mask).
@@ -108,11 +119,9 @@ unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32
   unsigned best = all_candidates(g);
   int best_cost = INT32_MAX;
   for (unsigned mask = all_candidates(g); mask > 0; --mask) {
-    int cost = 0;
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t d = wrapped_corrector(actual[k], grid_prediction(g, k, mask, top[k]), top[k]);
-      cost += static_cast<int>(std::bit_width(static_cast<std::uint64_t>(d < 0 ? -d : d)));
-    }
+    std::array<std::int64_t, 3> d;
+    for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(actual[k], grid_prediction(g, k, mask, top[k]), top[k]);
+    const int cost = corrector_widths(d);
     if (cost < best_cost) {
       best_cost = cost;
       best = mask;
@@ -171,11 +180,29 @@ void count_rule(Rule rule, GeometryStats& stats) {
     case Rule::across: ++stats.across; break;
     case Rule::delta: ++stats.delta; break;
     case Rule::none: ++stats.none; break;
+    case Rule::near: ++stats.near; break;
   }
 }
 
 void count_rules(const std::vector<PlannedVertex>& plan, GeometryStats& stats) {
   for (const PlannedVertex& p : plan) count_rule(p.rule, stats);
+}
+
+// --- free positions (NEAR, revision 2) ----------------------------------------------------------
+
+// Per position: whether some face references it.
+std::vector<std::uint8_t> referenced_positions(std::uint32_t n, GeometryFaces faces) {
+  std::vector<std::uint8_t> referenced(n, 0);
+  for (const std::uint32_t v : faces.vertices) referenced[v] = 1;
+  return referenced;
+}
+
+std::vector<std::array<std::uint32_t, 3>> grid_values(std::span<const std::array<double, 3>> positions,
+                                                      const Quantization& grid) {
+  std::vector<std::array<std::uint32_t, 3>> q(positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v)
+    for (int k = 0; k < 3; ++k) q[v][k] = grid.quantize(positions[v][k], k);
+  return q;
 }
 
 }  // namespace
@@ -191,6 +218,30 @@ void require_geometry_can_hold(const CodedGeometry& coded, std::uint64_t vertex_
     throw Error(source, Location::byte(stream_offset),
                 "geometry: a stream of " + std::to_string(coded.stream.size()) + " bytes cannot hold " +
                     std::to_string(vertex_count) + " positions");
+}
+
+std::vector<std::uint32_t> free_position_order(std::span<const std::array<double, 3>> positions, GeometryFaces faces,
+                                               const GeometryOptions& options) {
+  if (options.lossless) return {};
+  const std::uint32_t n = static_cast<std::uint32_t>(positions.size());
+  const std::vector<std::uint8_t> referenced = referenced_positions(n, faces);
+  if (std::find(referenced.begin(), referenced.end(), 0) == referenced.end()) return {};
+  Quantization grid;
+  try {
+    grid = Quantization::fit(positions, options.bits, options.convention);
+  } catch (const Error&) {
+    return {};  // a non-finite coordinate: encode_geometry names it
+  }
+  const std::vector<std::uint32_t> nearest = geometry::nearest_referenced(grid_values(positions, grid), referenced);
+  std::vector<std::uint32_t> free;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!referenced[v]) free.push_back(v);
+  std::vector<std::uint32_t> sorted = free;
+  std::stable_sort(sorted.begin(), sorted.end(), [&](std::uint32_t a, std::uint32_t b) { return nearest[a] < nearest[b]; });
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  for (std::size_t k = 0; k < free.size(); ++k) order[free[k]] = sorted[k];
+  return order;
 }
 
 CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, GeometryFaces faces,
@@ -213,11 +264,12 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     return coded;
   }
   const std::vector<PlannedVertex> plan = geometry::plan_prediction(n, faces);
-  std::uint64_t selections = 0, subsets = 0;
+  std::uint64_t selections = 0, subsets = 0, near_count = 0;
   RangeEncoder encoder;
   CorrectorCoder correctors;
   if (options.lossless) {
     coded.mode = CodedGeometry::Mode::float32;
+    coded.revision = 1;  // NEAR is quantized only
     std::vector<std::array<float, 3>> x(n);
     for (std::uint32_t v = 0; v < n; ++v)
       for (int k = 0; k < 3; ++k) x[v][k] = static_cast<float>(positions[v][k]);
@@ -236,11 +288,36 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     coded.quantization = Quantization::fit(positions, options.bits, options.convention);
     const Quantization& grid = coded.quantization;
     const std::array<std::uint32_t, 3> top = {grid.top(0), grid.top(1), grid.top(2)};
-    std::vector<std::array<std::uint32_t, 3>> q(n);
-    for (std::uint32_t v = 0; v < n; ++v)
-      for (int k = 0; k < 3; ++k) q[v][k] = grid.quantize(positions[v][k], k);
+    const std::vector<std::array<std::uint32_t, 3>> q = grid_values(positions, grid);
+    const std::vector<std::uint8_t> referenced = referenced_positions(n, faces);
+    const bool has_free = std::find(referenced.begin(), referenced.end(), 0) != referenced.end();
+    // Revision 1 where NEAR cannot occur: the same bytes, readable by older decoders.
+    coded.revision = has_free ? CodedGeometry::kNearRevision : 1;
+    const std::vector<std::uint32_t> nearest = has_free ? geometry::nearest_referenced(q, referenced)
+                                                        : std::vector<std::uint32_t>{};
+    ReferenceCoder references;
+    const auto corrector_from = [&](std::uint32_t v, const std::array<std::uint32_t, 3>& prediction) {
+      std::array<std::int64_t, 3> d;
+      for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[v][k], prediction[k], top[k]);
+      return d;
+    };
     for (const PlannedVertex& p : plan) {
       const GridCandidates g = grid_candidates(p, q);
+      if (p.in_no_face && has_free) {
+        // NEAR when it looks cheaper than NONE (the previous position).
+        std::array<std::uint32_t, 3> previous{};
+        for (int k = 0; k < 3; ++k) previous[k] = static_cast<std::uint32_t>(grid_prediction(g, k, all_candidates(g), top[k]));
+        const std::array<std::int64_t, 3> from_previous = corrector_from(p.vertex, previous);
+        const std::uint32_t r = nearest[p.vertex];
+        std::array<std::int64_t, 3> from_near{};
+        if (r != geometry::kNoVertex) from_near = corrector_from(p.vertex, q[r]);
+        const bool near = r != geometry::kNoVertex &&
+                          int(references.estimate(r)) + corrector_widths(from_near) < 1 + corrector_widths(from_previous);
+        references.encode(encoder, near ? r : ReferenceCoder::kNone);
+        correctors.encode(encoder, near ? Rule::near : Rule::none, {}, near ? from_near : from_previous);
+        near_count += near;
+        continue;
+      }
       unsigned mask = all_candidates(g);
       if (CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
         mask = choose_candidates(g, q[p.vertex], top);
@@ -257,6 +334,8 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
   if (stats) {
     *stats = {};
     count_rules(plan, *stats);
+    stats->none -= near_count;
+    stats->near = near_count;
     stats->selections = selections;
     stats->subsets = subsets;
     stats->bits = 8.0 * double(coded.stream.size() + geometry_header_size(coded.mode));
@@ -292,8 +371,8 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
   positions.resize(vertex_count);
   // Every 1024 positions: stop early on a truncated stream.
   std::size_t planned = 0;
-  const auto count = [&](const PlannedVertex& p) {
-    count_rule(p.rule, rules);
+  const auto count = [&](Rule rule) {
+    count_rule(rule, rules);
     if ((planned++ & 1023) == 1023) decoder.require_intact(source, stream_offset, "geometry");
   };
   // Each position is decoded as soon as the plan reaches it (the plan never looks at positions).
@@ -311,23 +390,41 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         x[p.vertex][k] = from_ordered(ordered(prediction[k].value) + static_cast<std::uint32_t>(d[k]));
         positions[p.vertex][k] = x[p.vertex][k];
       }
-      count(p);
+      count(p.rule);
     });
   } else {
     const Quantization& grid = coded.quantization;
     const std::array<std::uint32_t, 3> top = {grid.top(0), grid.top(1), grid.top(2)};
     const double step = grid.step();
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
+    // Revision 2: which positions are decoded, for NEAR's references.
+    const bool near_coding = coded.revision >= CodedGeometry::kNearRevision;
+    std::vector<std::uint8_t> decoded(near_coding ? vertex_count : 0, 0);
+    ReferenceCoder references;
     geometry::plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) {
       GridCandidates g = grid_candidates(p, q);
       if (coded.revision == 0) g.spreads = {};
+      Rule rule = p.rule;
+      if (near_coding) {
+        if (p.in_no_face) {
+          if (const std::optional<std::int64_t> r = references.decode(decoder)) {
+            if (*r < 0 || *r >= std::int64_t(vertex_count) || !decoded[std::size_t(*r)])
+              fail(decoder.bytes_read(), "the reference " + std::to_string(*r) + " of free position " +
+                                             std::to_string(p.vertex) + " is not a position decoded before it (damaged input)");
+            rule = Rule::near;
+            for (int k = 0; k < 3; ++k) g.value[k][0] = q[std::size_t(*r)][k];
+            g.count = 1;
+          }
+        }
+        decoded[p.vertex] = 1;
+      }
       unsigned mask = all_candidates(g);
       if (coded.revision > 0 && CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
         mask = correctors.decode_selection(decoder, g.count);
         ++selections;
         subsets += mask != all_candidates(g);
       }
-      const std::array<std::int64_t, 3> d = correctors.decode(decoder, p.rule, g.spreads);
+      const std::array<std::int64_t, 3> d = correctors.decode(decoder, rule, g.spreads);
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1;
         std::int64_t value = grid_prediction(g, k, mask, top[k]) + d[k];
@@ -339,7 +436,7 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         q[p.vertex][k] = static_cast<std::uint32_t>(value);
         positions[p.vertex][k] = grid.dequantize(q[p.vertex][k], k, step);
       }
-      count(p);
+      count(rule);
     });
   }
   decoder.require_intact(source, stream_offset, "geometry");

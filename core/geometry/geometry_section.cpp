@@ -53,10 +53,11 @@ CodedGeometry read_geometry_section(std::span<const std::uint8_t> bytes, const s
   if (mode < 1 || mode > 3)
     throw Error(source, Location::byte(mode_at),
                 "unknown geometry mode " + std::to_string(mode) + " (expected 1 quantized, 2 float32, 3 float64)");
-  if (revision > CodedGeometry::kLatestRevision || (mode == 3 && revision != 0))
+  if (revision > CodedGeometry::kLatestRevision || (mode == 3 && revision != 0) ||
+      (mode == 2 && revision >= CodedGeometry::kNearRevision))
     throw Error(source, Location::byte(mode_at),
                 "unknown corrector contexts revision " + std::to_string(revision) + " for geometry mode " +
-                    std::to_string(mode) + " (expected 0 or 1; 0 for float64)");
+                    std::to_string(mode) + " (expected 0, 1 or 2 quantized, 0 or 1 float32, 0 float64)");
   coded.mode = static_cast<CodedGeometry::Mode>(mode);
   coded.revision = static_cast<std::uint8_t>(revision);
   if (coded.mode == CodedGeometry::Mode::quantized) {

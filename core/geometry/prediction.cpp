@@ -77,6 +77,7 @@ class Planner {
     for (std::uint32_t v = 0; v < vertex_count; ++v)
       if (!decoded_[v]) {
         none_for(v, plans_[0]);
+        plans_[0].in_no_face = true;
         emit(plans_[0]);
       }
   }
@@ -115,6 +116,7 @@ class Planner {
   void rule_for(std::uint32_t begin, std::uint32_t n, std::uint32_t i, PlannedVertex& out) {
     const std::uint32_t v = faces_.vertices[begin + i];
     out.vertex = v;
+    out.in_no_face = false;
     out.rule = Rule::within;
     out.count = 0;  // the within candidates go straight into out, the across ones aside
     std::uint8_t across = 0;
@@ -177,6 +179,7 @@ class Planner {
 
   void none_for(std::uint32_t v, PlannedVertex& out) const {
     out.vertex = v;
+    out.in_no_face = false;
     out.rule = Rule::none;
     out.count = 0;
     if (last_ != kNoVertex) {

@@ -12,8 +12,9 @@
 
 namespace ps::geometry {
 
-enum class Rule : std::uint8_t { within = 0, across = 1, delta = 2, none = 3 };
-inline constexpr int kRuleCount = 4;
+// NEAR (geometry revision 2) is never planned: the coder may code a free position with it.
+enum class Rule : std::uint8_t { within = 0, across = 1, delta = 2, none = 3, near = 4 };
+inline constexpr int kRuleCount = 5;
 
 inline constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
 
@@ -31,6 +32,7 @@ inline constexpr int kMaxCandidates = 4;
 struct PlannedVertex {
   std::uint32_t vertex = 0;
   Rule rule = Rule::none;
+  bool in_no_face = false;  // a free position (NONE, planned after every face; revision 2: NEAR)
   std::uint8_t count = 0;
   Candidate candidates[kMaxCandidates];
 };

@@ -458,7 +458,7 @@ TEST(ConnectivityGolden, Revision0GeometryStillDecodes) {
   const CodedMesh coded = read_coded_mesh(read_bytes(path), path);
   EXPECT_EQ(coded.geometry.revision, 0);
   const CodedMesh now = encode_mesh(golden_mesh(), with(ConnectivityCoder::face_fixer, false));
-  EXPECT_EQ(now.geometry.revision, CodedGeometry::kLatestRevision);
+  EXPECT_EQ(now.geometry.revision, 1);  // 2 (NEAR) is written only when a position is in no face
   EXPECT_NE(now.geometry.stream, coded.geometry.stream);
   const MeshComparison comparison = compare_meshes(decode_mesh(now, "now"), decode_mesh(coded, path));
   EXPECT_TRUE(comparison.equal) << comparison.first_difference;
@@ -493,7 +493,7 @@ TEST(ConnectivityGolden, Version2FilesStillDecode) {
   // Its geometry uses the corrector contexts of revision 0 (no spreads) and decodes to exactly
   // what today's encoding decodes to.
   EXPECT_EQ(coded.geometry.revision, 0);
-  EXPECT_EQ(now.geometry.revision, CodedGeometry::kLatestRevision);
+  EXPECT_EQ(now.geometry.revision, 1);  // 2 (NEAR) is written only when a position is in no face
   const MeshComparison comparison = compare_meshes(decode_mesh(now, "now"), decode_mesh(coded, path));
   EXPECT_TRUE(comparison.equal) << comparison.first_difference;
   // Today's revision codes the same mesh in fewer bytes and decodes to the same mesh.

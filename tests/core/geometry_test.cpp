@@ -22,6 +22,7 @@
 #include "core/generate/generate.h"
 #include "core/geometry/geometry.h"
 #include "tests/core/connectivity_fixtures.h"
+#include "tests/core/golden_file.h"
 
 namespace ps {
 namespace {
@@ -126,6 +127,23 @@ TEST(GeometryCoding, LosslessIsBitExactWithEveryCoder) {
               << v << " " << k;
     }
   }
+}
+
+// `--positions float32` on double input: every coordinate rounded to float, then coded
+// losslessly as floats (GCC 12 at -O3 once left two of three unrounded: see CMakeLists.txt).
+TEST(GeometryCoding, ForcedFloat32RoundsDoubleInput) {
+  IndexedMesh mesh = coding_fixtures::triangle_grid(3, 2);
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    mesh.positions[v] = {0.1 * double(v) + 1.0 / 3, 0.2 * double(v) + 1.0 / 7, 0.3 * double(v) + 1.0 / 11};
+  ConnectivityOptions options = options_for(ConnectivityCoder::degree, 12, true);
+  options.positions = ConnectivityOptions::Positions::float32;
+  CodedMesh coded;
+  const IndexedMesh decoded = through_file(mesh, options, &coded);
+  EXPECT_EQ(coded.geometry.mode, CodedGeometry::Mode::float32);
+  ASSERT_EQ(decoded.vertex_count(), mesh.vertex_count());
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(decoded.positions[v][k], double(static_cast<float>(mesh.positions[v][k]))) << v << " " << k;
 }
 
 TEST(GeometryCoding, LosslessKeepsSpecialFloatsAndDoubles) {
@@ -352,13 +370,7 @@ TEST(GeometryGolden, AFoldedSheetAt12BitsEncodesByteForByte) {
   const IndexedMesh sheet = folded_sheet(16);
   const std::vector<std::uint8_t> bytes =
       write_geometry_section(encode_geometry(sheet.positions, {sheet.face_offsets, sheet.face_vertices}, {}));
-  const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/geometry/golden_folded_sheet_12.bin";
-  if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN")) {
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  }
-  std::ifstream in(path, std::ios::binary);
-  const std::vector<std::uint8_t> golden{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::vector<std::uint8_t> golden = test::golden_file("geometry/golden_folded_sheet_12.bin", bytes);
   ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
   EXPECT_EQ(bytes, golden) << "the geometry bitstream changed: add a revision or keep decoding the old one";
 }
@@ -376,10 +388,16 @@ TEST(GeometrySection, HeaderErrorsNameTheByteAndWhatWasExpected) {
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
             at + std::to_string(section) + ": unknown geometry mode 9 (expected 1 quantized, 2 float32, 3 float64)");
   bad = bytes;
-  bad[section] = 0x21;  // mode 1, corrector contexts revision 2
+  bad[section] = 0x31;  // mode 1, corrector contexts revision 3
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
             at + std::to_string(section) +
-                ": unknown corrector contexts revision 2 for geometry mode 1 (expected 0 or 1; 0 for float64)");
+                ": unknown corrector contexts revision 3 for geometry mode 1 (expected 0, 1 or 2 quantized, 0 or 1 "
+                "float32, 0 float64)");
+  bad[section] = 0x22;  // mode 2 (float32), revision 2: NEAR is quantized only
+  EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
+            at + std::to_string(section) +
+                ": unknown corrector contexts revision 2 for geometry mode 2 (expected 0, 1 or 2 quantized, 0 or 1 "
+                "float32, 0 float64)");
   bad = bytes;
   bad[section + 1] = 25;
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),

@@ -6,12 +6,15 @@
 // process and by `polystream-gui FILE --view layout --faces B:E --vertices B:E --screenshot`.
 #include <QtTest>
 
+#include <QCursor>
 #include <QDockWidget>
+#include <QGuiApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QProgressBar>
+#include <QScreen>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <vtkPolyData.h>
@@ -112,6 +115,10 @@ QString baseline_path() { return QStringLiteral(POLYSTREAM_TEST_DATA "/gui/layou
 bool open_layout(ps::gui::MainWindow& window, const QString& path, QSize size = QSize(1100, 720)) {
   window.setInteractive(false);
   window.resize(size);
+  // The X server's pointer off the window's way: a window shown under it gets pointer events
+  // whenever the server sends them, and the diagram's leave event clears a requested hover
+  // (seen once, on a loaded machine, as a hover of (0, 0) in commandLineSelectsAFace).
+  QCursor::setPos(QGuiApplication::primaryScreen()->geometry().bottomRight());
   window.show();
   if (!QTest::qWaitForWindowExposed(&window)) return false;
   window.setView(ps::gui::InspectorView::layout);
