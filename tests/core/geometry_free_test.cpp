@@ -140,7 +140,7 @@ TEST(GeometryFree, AReferenceToAPositionNotDecodedYetIsDamage) {
   geometry::ReferenceCoder references;
   references.encode(encoder, 1);
   coded.stream = encoder.finish();
-  EXPECT_EQ(error_of([&] { decode_geometry(coded, 2, {}, "r.pscm", 100); }),
+  EXPECT_EQ(testing::error_of([&] { decode_geometry(coded, 2, {}, "r.pscm", 100); }),
             "r.pscm: byte 102: geometry: the reference 1 of free position 0 is not a position decoded before it "
             "(damaged input)");
   // A reference below zero: the difference -1 from the first previous reference, 0.
@@ -150,7 +150,7 @@ TEST(GeometryFree, AReferenceToAPositionNotDecodedYetIsDamage) {
   SymbolModel width(34);
   width.encode(negative, 1);  // zigzag(-1) = 1
   coded.stream = negative.finish();
-  EXPECT_EQ(error_of([&] { decode_geometry(coded, 2, {}, "r.pscm", 100); }),
+  EXPECT_EQ(testing::error_of([&] { decode_geometry(coded, 2, {}, "r.pscm", 100); }),
             "r.pscm: byte 102: geometry: the reference -1 of free position 0 is not a position decoded before it "
             "(damaged input)");
 }
