@@ -137,6 +137,9 @@ DecodedTraversal decode_degree(RangeDecoder& decoder, const TraversalLimits& lim
         machine.begin_face(chain, degree, hole, static_cast<std::uint32_t>(faces));
         mark();
         while (machine.remaining() > 0) {
+          // Within the face too: a damaged degree can declare a face of millions of corners,
+          // and adding its vertices past the stream's end cost 17 GB before this check (fuzz_pscm).
+          if (decoder.overrun()) fail("the stream ends inside a face");
           switch (coder.decode_op(decoder, machine.stack_size())) {
             case 0: {
               const std::uint32_t d = coder.decode_vertex(decoder, machine.vertex_context_now());

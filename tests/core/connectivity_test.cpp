@@ -478,6 +478,20 @@ TEST(ConnectivityHostile, HugeSetAsideDegreeStopsAtTheOverrun) {
   }
 }
 
+// Found by fuzz_pscm: 1373 bytes (CRCs valid) whose header declares 218 million corners and
+// whose 10 connectivity bytes start a face of millions of corners. Its vertices were added past
+// the stream's end until the corner limit: 52 s and 17 GB before the error. Now the overrun is
+// caught inside the face.
+TEST(ConnectivityHostile, AHugeFaceStopsAtTheOverrun) {
+  const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/damaged_degree_huge_face.pscm";
+  try {
+    decode_mesh(read_coded_mesh(read_bytes(path), path), path);
+    FAIL() << "decoded a damaged file";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()), path + ": byte 10: degree coder: the stream ends inside a face");
+  }
+}
+
 TEST(ConnectivityGolden, Version2FilesStillDecode) {
   // Written by container version 2 (no attribute block, no CRC-32s) before version 3 existed.
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/golden_v2_facefixer.pscm";
