@@ -404,6 +404,11 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// The error a damaged file under tests/data ends in ("no error" when it decodes).
+std::string decoding_error(const std::string& path) {
+  return error_of([&] { decode_mesh(read_coded_mesh(read_bytes(path), path), path); });
+}
+
 // Revision 0 files (golden_<coder>.pscm, written before the connectivity revision existed),
 // revision 1 and revision 2 files (golden_r1_<coder>.pscm, golden_r2_...): all decode, and
 // every revision still encodes byte for byte.
@@ -469,13 +474,8 @@ TEST(ConnectivityGolden, Revision0GeometryStillDecodes) {
 // after decoding (and storing) 66 million invented corners (8 s and 264 MB for 427 bytes).
 TEST(ConnectivityHostile, HugeSetAsideDegreeStopsAtTheOverrun) {
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/damaged_v2_set_aside_degree.pscm";
-  try {
-    decode_mesh(read_coded_mesh(read_bytes(path), path), path);
-    FAIL() << "decoded a damaged file";
-  } catch (const Error& error) {
-    EXPECT_EQ(std::string(error.what()), path + ": byte 74: set-aside faces: the arithmetic-coded stream of 74 bytes "
-                                                "ended 2 bytes too early (truncated or damaged input)");
-  }
+  EXPECT_EQ(decoding_error(path), path + ": byte 74: set-aside faces: the arithmetic-coded stream of 74 bytes "
+                                         "ended 2 bytes too early (truncated or damaged input)");
 }
 
 // Found by fuzz_pscm: 1373 bytes (CRCs valid) whose header declares 218 million corners and
@@ -484,12 +484,7 @@ TEST(ConnectivityHostile, HugeSetAsideDegreeStopsAtTheOverrun) {
 // caught inside the face.
 TEST(ConnectivityHostile, AHugeFaceStopsAtTheOverrun) {
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/damaged_degree_huge_face.pscm";
-  try {
-    decode_mesh(read_coded_mesh(read_bytes(path), path), path);
-    FAIL() << "decoded a damaged file";
-  } catch (const Error& error) {
-    EXPECT_EQ(std::string(error.what()), path + ": byte 10: degree coder: the stream ends inside a face");
-  }
+  EXPECT_EQ(decoding_error(path), path + ": byte 10: degree coder: the stream ends inside a face");
 }
 
 TEST(ConnectivityGolden, Version2FilesStillDecode) {
