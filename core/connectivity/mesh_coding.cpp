@@ -130,8 +130,8 @@ CodedMesh encode_mesh(const IndexedMesh& mesh, const ConnectivityOptions& option
     position_index[v] = static_cast<std::uint32_t>(positions.size());
     positions.push_back(v);
   }
+  // position_index is read below for face corners only, which this does not move.
   sort_free_positions(mesh, options.geometry, positions);
-  for (std::uint32_t p = 0; p < positions.size(); ++p) position_index[positions[p]] = p;
 
   // All output faces in position indices: traversed, then set aside.
   FaceCycles output;

@@ -31,17 +31,17 @@ std::vector<std::uint32_t> renumber_by_first_reference(FaceCycles& faces, std::u
 void sort_free_positions(const IndexedMesh& mesh, const GeometryOptions& options,
                          std::vector<std::uint32_t>& decoded_to_input) {
   if (options.lossless) return;
-  std::vector<std::uint8_t> referenced(mesh.vertex_count(), 0);
-  for (const std::uint32_t v : mesh.face_vertices) referenced[v] = 1;
-  if (std::find(referenced.begin(), referenced.end(), 0) == referenced.end()) return;  // the common case
+  std::vector<std::uint8_t> in_face(mesh.vertex_count(), 0);  // input numbering
+  for (const std::uint32_t v : mesh.face_vertices) in_face[v] = 1;
+  if (std::find(in_face.begin(), in_face.end(), 0) == in_face.end()) return;  // the common case
   const std::size_t n = decoded_to_input.size();
-  std::vector<std::uint32_t> decoded_of(mesh.vertex_count(), kNone);
-  for (std::uint32_t j = 0; j < n; ++j) decoded_of[decoded_to_input[j]] = j;
   std::vector<std::array<double, 3>> positions(n);
-  for (std::size_t j = 0; j < n; ++j) positions[j] = mesh.positions[decoded_to_input[j]];
-  std::vector<std::uint32_t> vertices(mesh.face_vertices.size());
-  for (std::size_t c = 0; c < vertices.size(); ++c) vertices[c] = decoded_of[mesh.face_vertices[c]];
-  const std::vector<std::uint32_t> order = free_position_order(positions, {mesh.face_offsets, vertices}, options);
+  std::vector<std::uint8_t> referenced(n);  // decoded numbering
+  for (std::size_t j = 0; j < n; ++j) {
+    positions[j] = mesh.positions[decoded_to_input[j]];
+    referenced[j] = in_face[decoded_to_input[j]];
+  }
+  const std::vector<std::uint32_t> order = free_position_order(positions, referenced, options);
   if (order.empty()) return;
   std::vector<std::uint32_t> sorted(n);
   for (std::size_t j = 0; j < n; ++j) sorted[j] = decoded_to_input[order[j]];

@@ -49,8 +49,8 @@ std::vector<std::uint32_t> nearest_referenced(std::span<const std::array<std::ui
 }
 
 void ReferenceCoder::encode(RangeEncoder& encoder, std::uint32_t reference) {
-  near_.encode(encoder, reference != kNone);
-  if (reference == kNone) return;
+  near_.encode(encoder, reference != kNoVertex);
+  if (reference == kNoVertex) return;
   const std::uint64_t z = zigzag(std::int64_t(reference) - previous_);
   const unsigned w = static_cast<unsigned>(std::bit_width(z));
   width_.encode(encoder, w);

@@ -28,8 +28,7 @@ std::vector<std::uint32_t> nearest_referenced(std::span<const std::array<std::ui
 // bits below its leading one (raw).
 class ReferenceCoder {
  public:
-  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  void encode(RangeEncoder& encoder, std::uint32_t reference);  // kNone: not near
+  void encode(RangeEncoder& encoder, std::uint32_t reference);  // kNoVertex: not near
   // nullopt for "not near"; otherwise the reference, which the caller validates (damaged
   // input can give any value, negative ones too).
   std::optional<std::int64_t> decode(RangeDecoder& decoder);

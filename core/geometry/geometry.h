@@ -165,11 +165,13 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
 
 // The decoded order that codes the free positions (in no face) cheapest: sorted by the index of
 // their nearest referenced position (NEAR above; ties keep their order), the others unmoved.
-// `positions` in decoded order; result[j] is the index of `positions` to put at j. Empty when
-// there is nothing to sort (no free position, lossless, or a grid cannot be fitted: then
-// encode_geometry reports why).
-std::vector<std::uint32_t> free_position_order(std::span<const std::array<double, 3>> positions, GeometryFaces faces,
-                                               const GeometryOptions& options);
+// `positions` in decoded order, `referenced` per position whether a face uses it; result[j] is
+// the index of `positions` to put at j. Empty when there is nothing to sort (no free position,
+// lossless, or a grid cannot be fitted: then encode_geometry reports why). encode_geometry
+// searches the nearest positions again (the k-d tree is built twice, only for meshes with free
+// positions): the price of keeping the order a separate step the connectivity coders share.
+std::vector<std::uint32_t> free_position_order(std::span<const std::array<double, 3>> positions,
+                                               std::span<const std::uint8_t> referenced, const GeometryOptions& options);
 
 // Decodes `vertex_count` positions. Damaged streams end in ps::Error naming `source` and the
 // byte offset (`stream_offset` is where the stream starts in the file), never a crash. The

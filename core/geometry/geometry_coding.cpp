@@ -220,11 +220,10 @@ void require_geometry_can_hold(const CodedGeometry& coded, std::uint64_t vertex_
                     std::to_string(vertex_count) + " positions");
 }
 
-std::vector<std::uint32_t> free_position_order(std::span<const std::array<double, 3>> positions, GeometryFaces faces,
-                                               const GeometryOptions& options) {
+std::vector<std::uint32_t> free_position_order(std::span<const std::array<double, 3>> positions,
+                                               std::span<const std::uint8_t> referenced, const GeometryOptions& options) {
   if (options.lossless) return {};
   const std::uint32_t n = static_cast<std::uint32_t>(positions.size());
-  const std::vector<std::uint8_t> referenced = referenced_positions(n, faces);
   if (std::find(referenced.begin(), referenced.end(), 0) == referenced.end()) return {};
   Quantization grid;
   try {
@@ -313,7 +312,7 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
         if (r != geometry::kNoVertex) from_near = corrector_from(p.vertex, q[r]);
         const bool near = r != geometry::kNoVertex &&
                           int(references.estimate(r)) + corrector_widths(from_near) < 1 + corrector_widths(from_previous);
-        references.encode(encoder, near ? r : ReferenceCoder::kNone);
+        references.encode(encoder, near ? r : geometry::kNoVertex);
         correctors.encode(encoder, near ? Rule::near : Rule::none, {}, near ? from_near : from_previous);
         near_count += near;
         continue;
