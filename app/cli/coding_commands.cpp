@@ -95,6 +95,7 @@ int encode(const EncodeOptions& options) {
     report["geometry_mode"] = coded.geometry.mode == CodedGeometry::Mode::quantized ? "quantized"
                               : coded.geometry.mode == CodedGeometry::Mode::float32 ? "float32"
                                                                                     : "float64";
+    report["geometry_revision"] = coded.geometry.revision;  // core/geometry/geometry.h, SECTION BYTES
     report["within_share"] = stats.geometry.within_share();
     report["predictions"] = {{"within", stats.geometry.within}, {"across", stats.geometry.across},
                              {"delta", stats.geometry.delta}, {"none", stats.geometry.none},

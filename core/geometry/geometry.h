@@ -77,6 +77,21 @@
 // w (adaptive: the high bits), up to three bits below its leading one (adaptive, per w), the
 // remaining low bits raw, and the sign (adaptive).
 //
+// NORMAL AXIS (revision 3, quantized). For a WITHIN or ACROSS position, N = the sum over its
+// candidates of the triangle normals (p1 - p2) x (p3 - p2) (grid integers; each reduced by
+// shifting its components' magnitudes right until all are below 2^20, zero ones skipped, and
+// negated where its dot product with the first non-zero one is negative). The normal axis c
+// is the largest |N_c| (ties: the lower axis); with N = 0 nothing changes. Otherwise the
+// correctors are coded in the order a, b, c (a < b the other two), the models, spreads and
+// contexts of the first, second and third slot applying to them in that order. Per class
+// (WITHIN; ACROSS with one candidate; ACROSS with several) both sides keep two running bit
+// widths W_plain, W_pred of c's corrector d_c and of d_c - t, where
+// t = floor((2 m + N_c') / (2 N_c')), m = -(N_a d_a' + N_b d_b') (negated both with N_c when
+// N_c < 0, N_c' = |N_c|; d' = d clamped to +-2^24; t clamped to +-2^24): the in-plane
+// prediction of d_c. When W_pred < W_plain the third slot codes d_c - t, else d_c. After each
+// such position W += (16 * bit width - W) / 16 (integers, 1/16 bits, starting at 0). Encoders
+// write revision 3 when it is smaller than revision 1 or 2 of the same positions.
+//
 // LOSSLESS (GeometryOptions::lossless). Float32 positions (every coordinate exactly a float):
 // the same rules predict in floating point (double arithmetic on the decoded floats, rounded
 // to float); the float bits of actual and prediction are mapped to integers in the floats'
@@ -88,9 +103,10 @@
 // SECTION BYTES (one section of the PSCM container, version 2; little-endian):
 //   u8 mode (low 4 bits: 1 quantized, 2 lossless float32, 3 raw float64; high 4 bits: the
 //      corrector contexts' revision, 0 without spreads (files written before December 2026),
-//      1 as described above without NEAR, 2 with NEAR (quantized only); encoders write 2 when
-//      some position is in no face and 1 otherwise, where the two are the same bytes; always 0
-//      for raw float64);
+//      1 as described above without NEAR, 2 with NEAR (quantized only), 3 with NEAR and the
+//      normal axis (quantized only); encoders write 3 where it is smaller, else 2 when some
+//      position is in no face and 1 otherwise, where the two are the same bytes; always 0 for
+//      raw float64);
 //   quantized only: u8 bits, u8 convention (1 polystream, 2 draco), 6 x f64 (min xyz, max xyz);
 //   then the range-coded correctors (modes 1, 2) or the raw doubles (mode 3) to the end.
 
@@ -108,6 +124,9 @@ struct GeometryOptions {
   bool lossless = false;
   unsigned bits = 12;  // 8..24, quantized only
   QuantizationConvention convention = QuantizationConvention::polystream;
+  // Revision 3's normal axis where it is smaller; false writes revision 1 or 2 only (the
+  // bytes decoders from before December 24, 2026 read).
+  bool normal_axis = true;
 };
 
 // The grid of one quantized geometry section (see above).
@@ -133,8 +152,9 @@ struct Quantization {
 struct CodedGeometry {
   enum class Mode : std::uint8_t { quantized = 1, float32 = 2, float64 = 3 };
   // Which corrector contexts the stream uses (SECTION BYTES above); encoders write the latest.
-  static constexpr std::uint8_t kLatestRevision = 2;
+  static constexpr std::uint8_t kLatestRevision = 3;
   static constexpr std::uint8_t kNearRevision = 2;  // NEAR for free positions (quantized only)
+  static constexpr std::uint8_t kNormalAxisRevision = 3;  // the normal axis (quantized only)
   Mode mode = Mode::quantized;
   std::uint8_t revision = kLatestRevision;  // modes 1 and 2
   Quantization quantization;          // quantized only

@@ -15,6 +15,7 @@
 #include "core/geometry/corrector_coder.h"
 #include "core/geometry/free_positions.h"
 #include "core/geometry/geometry.h"
+#include "core/geometry/normal_axis.h"
 #include "core/geometry/prediction.h"
 
 namespace ps {
@@ -93,6 +94,11 @@ std::int64_t grid_prediction(const GridCandidates& g, int k, unsigned mask, std:
   return prediction < 0 ? 0 : prediction > top ? top : prediction;
 }
 
+// The spreads in the order the normal axis codes the axes.
+CorrectorCoder::Spreads permuted(const CorrectorCoder::Spreads& spreads, const geometry::NormalAxis& axis) {
+  return {spreads[axis.order[0]], spreads[axis.order[1]], spreads[axis.order[2]]};
+}
+
 unsigned all_candidates(const GridCandidates& g) { return (1u << g.count) - 1; }
 
 // The corrector of `actual` against `prediction`, wrapped into the axis' range.
@@ -128,6 +134,58 @@ unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32
     }
   }
   return best;
+}
+
+// The quantized correctors along the plan; `nearest` (per position its nearest referenced
+// one) when some positions are in no face, `normal_axes` for revision 3.
+struct QuantizedCounts {
+  std::uint64_t near = 0, selections = 0, subsets = 0;
+};
+std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& plan,
+                                           const std::vector<std::array<std::uint32_t, 3>>& q,
+                                           const std::array<std::uint32_t, 3>& top,
+                                           const std::vector<std::uint32_t>* nearest, bool normal_axes,
+                                           QuantizedCounts& counts) {
+  RangeEncoder encoder;
+  CorrectorCoder correctors;
+  ReferenceCoder references;
+  geometry::NormalAxisChooser normal_chooser;
+  const auto corrector_from = [&](std::uint32_t v, const std::array<std::uint32_t, 3>& prediction) {
+    std::array<std::int64_t, 3> d;
+    for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[v][k], prediction[k], top[k]);
+    return d;
+  };
+  for (const PlannedVertex& p : plan) {
+    const GridCandidates g = grid_candidates(p, q);
+    if (p.in_no_face && nearest) {
+      // NEAR when it looks cheaper than NONE (the previous position).
+      std::array<std::uint32_t, 3> previous{};
+      for (int k = 0; k < 3; ++k) previous[k] = static_cast<std::uint32_t>(grid_prediction(g, k, all_candidates(g), top[k]));
+      const std::array<std::int64_t, 3> from_previous = corrector_from(p.vertex, previous);
+      const std::uint32_t r = (*nearest)[p.vertex];
+      std::array<std::int64_t, 3> from_near{};
+      if (r != geometry::kNoVertex) from_near = corrector_from(p.vertex, q[r]);
+      const bool near = r != geometry::kNoVertex &&
+                        int(references.estimate(r)) + corrector_widths(from_near) < 1 + corrector_widths(from_previous);
+      references.encode(encoder, near ? r : geometry::kNoVertex);
+      correctors.encode(encoder, near ? Rule::near : Rule::none, {}, near ? from_near : from_previous);
+      counts.near += near;
+      continue;
+    }
+    unsigned mask = all_candidates(g);
+    if (CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
+      mask = choose_candidates(g, q[p.vertex], top);
+      correctors.encode_selection(encoder, g.count, mask);
+      ++counts.selections;
+      counts.subsets += mask != all_candidates(g);
+    }
+    std::array<std::int64_t, 3> d;
+    for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[p.vertex][k], grid_prediction(g, k, mask, top[k]), top[k]);
+    const geometry::NormalAxis axis = normal_axes ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
+    correctors.encode(encoder, p.rule, permuted(g.spreads, axis), axis.to_coded(d));
+    if (normal_axes) normal_chooser.learn(p, axis, d);
+  }
+  return encoder.finish();
 }
 
 // A double as the nearest float, NaN kept and the range clamped (converting a larger double
@@ -263,10 +321,10 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     return coded;
   }
   const std::vector<PlannedVertex> plan = geometry::plan_prediction(n, faces);
-  std::uint64_t selections = 0, subsets = 0, near_count = 0;
-  RangeEncoder encoder;
-  CorrectorCoder correctors;
+  QuantizedCounts counts;
   if (options.lossless) {
+    RangeEncoder encoder;
+    CorrectorCoder correctors;
     coded.mode = CodedGeometry::Mode::float32;
     coded.revision = 1;  // NEAR is quantized only
     std::vector<std::array<float, 3>> x(n);
@@ -282,6 +340,7 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
       }
       correctors.encode(encoder, p.rule, spreads, d);
     }
+    coded.stream = encoder.finish();
   } else {
     coded.mode = CodedGeometry::Mode::quantized;
     coded.quantization = Quantization::fit(positions, options.bits, options.convention);
@@ -290,53 +349,32 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     const std::vector<std::array<std::uint32_t, 3>> q = grid_values(positions, grid);
     const std::vector<std::uint8_t> referenced = referenced_positions(n, faces);
     const bool has_free = std::find(referenced.begin(), referenced.end(), 0) != referenced.end();
-    // Revision 1 where NEAR cannot occur: the same bytes, readable by older decoders.
-    coded.revision = has_free ? CodedGeometry::kNearRevision : 1;
     const std::vector<std::uint32_t> nearest = has_free ? geometry::nearest_referenced(q, referenced)
                                                         : std::vector<std::uint32_t>{};
-    ReferenceCoder references;
-    const auto corrector_from = [&](std::uint32_t v, const std::array<std::uint32_t, 3>& prediction) {
-      std::array<std::int64_t, 3> d;
-      for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[v][k], prediction[k], top[k]);
-      return d;
-    };
-    for (const PlannedVertex& p : plan) {
-      const GridCandidates g = grid_candidates(p, q);
-      if (p.in_no_face && has_free) {
-        // NEAR when it looks cheaper than NONE (the previous position).
-        std::array<std::uint32_t, 3> previous{};
-        for (int k = 0; k < 3; ++k) previous[k] = static_cast<std::uint32_t>(grid_prediction(g, k, all_candidates(g), top[k]));
-        const std::array<std::int64_t, 3> from_previous = corrector_from(p.vertex, previous);
-        const std::uint32_t r = nearest[p.vertex];
-        std::array<std::int64_t, 3> from_near{};
-        if (r != geometry::kNoVertex) from_near = corrector_from(p.vertex, q[r]);
-        const bool near = r != geometry::kNoVertex &&
-                          int(references.estimate(r)) + corrector_widths(from_near) < 1 + corrector_widths(from_previous);
-        references.encode(encoder, near ? r : geometry::kNoVertex);
-        correctors.encode(encoder, near ? Rule::near : Rule::none, {}, near ? from_near : from_previous);
-        near_count += near;
-        continue;
+    // The normal axis (revision 3) is kept where it makes the stream smaller: it loses on a
+    // few smooth scans (lato270 +2.5 % at 12 bits) that the running per-class comparison does
+    // not catch, so the encoder codes both and the revision says which it kept. Without it,
+    // revision 1 where NEAR cannot occur: the same bytes, readable by older decoders.
+    const std::vector<std::uint32_t>* near = has_free ? &nearest : nullptr;
+    coded.stream = encode_quantized(plan, q, top, near, false, counts);
+    coded.revision = has_free ? CodedGeometry::kNearRevision : 1;
+    if (options.normal_axis) {
+      QuantizedCounts with_axes;
+      std::vector<std::uint8_t> stream = encode_quantized(plan, q, top, near, true, with_axes);
+      if (stream.size() < coded.stream.size()) {
+        coded.revision = CodedGeometry::kNormalAxisRevision;
+        coded.stream = std::move(stream);
+        counts = with_axes;
       }
-      unsigned mask = all_candidates(g);
-      if (CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
-        mask = choose_candidates(g, q[p.vertex], top);
-        correctors.encode_selection(encoder, g.count, mask);
-        ++selections;
-        subsets += mask != all_candidates(g);
-      }
-      std::array<std::int64_t, 3> d;
-      for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[p.vertex][k], grid_prediction(g, k, mask, top[k]), top[k]);
-      correctors.encode(encoder, p.rule, g.spreads, d);
     }
   }
-  coded.stream = encoder.finish();
   if (stats) {
     *stats = {};
     count_rules(plan, *stats);
-    stats->none -= near_count;
-    stats->near = near_count;
-    stats->selections = selections;
-    stats->subsets = subsets;
+    stats->none -= counts.near;
+    stats->near = counts.near;
+    stats->selections = counts.selections;
+    stats->subsets = counts.subsets;
     stats->bits = 8.0 * double(coded.stream.size() + geometry_header_size(coded.mode));
   }
   return coded;
@@ -398,6 +436,8 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
     // Revision 2: which positions are decoded, for NEAR's references.
     const bool near_coding = coded.revision >= CodedGeometry::kNearRevision;
+    const bool normal_axes = coded.revision >= CodedGeometry::kNormalAxisRevision;
+    geometry::NormalAxisChooser normal_chooser;
     std::vector<std::uint8_t> decoded(near_coding ? vertex_count : 0, 0);
     ReferenceCoder references;
     geometry::plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) {
@@ -423,7 +463,10 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         ++selections;
         subsets += mask != all_candidates(g);
       }
-      const std::array<std::int64_t, 3> d = correctors.decode(decoder, rule, g.spreads);
+      const geometry::NormalAxis axis =
+          normal_axes && rule == p.rule ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
+      const std::array<std::int64_t, 3> d = axis.from_coded(correctors.decode(decoder, rule, permuted(g.spreads, axis)));
+      normal_chooser.learn(p, axis, d);
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1;
         std::int64_t value = grid_prediction(g, k, mask, top[k]) + d[k];

@@ -57,7 +57,7 @@ CodedGeometry read_geometry_section(std::span<const std::uint8_t> bytes, const s
       (mode == 2 && revision >= CodedGeometry::kNearRevision))
     throw Error(source, Location::byte(mode_at),
                 "unknown corrector contexts revision " + std::to_string(revision) + " for geometry mode " +
-                    std::to_string(mode) + " (expected 0, 1 or 2 quantized, 0 or 1 float32, 0 float64)");
+                    std::to_string(mode) + " (expected 0 to 3 quantized, 0 or 1 float32, 0 float64)");
   coded.mode = static_cast<CodedGeometry::Mode>(mode);
   coded.revision = static_cast<std::uint8_t>(revision);
   if (coded.mode == CodedGeometry::Mode::quantized) {

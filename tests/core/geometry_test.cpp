@@ -388,15 +388,15 @@ TEST(GeometrySection, HeaderErrorsNameTheByteAndWhatWasExpected) {
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
             at + std::to_string(section) + ": unknown geometry mode 9 (expected 1 quantized, 2 float32, 3 float64)");
   bad = bytes;
-  bad[section] = 0x31;  // mode 1, corrector contexts revision 3
+  bad[section] = 0x41;  // mode 1, corrector contexts revision 4
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
             at + std::to_string(section) +
-                ": unknown corrector contexts revision 3 for geometry mode 1 (expected 0, 1 or 2 quantized, 0 or 1 "
+                ": unknown corrector contexts revision 4 for geometry mode 1 (expected 0 to 3 quantized, 0 or 1 "
                 "float32, 0 float64)");
   bad[section] = 0x22;  // mode 2 (float32), revision 2: NEAR is quantized only
   EXPECT_EQ(error_of([&] { read_coded_mesh(bad, "q.pscm"); }),
             at + std::to_string(section) +
-                ": unknown corrector contexts revision 2 for geometry mode 2 (expected 0, 1 or 2 quantized, 0 or 1 "
+                ": unknown corrector contexts revision 2 for geometry mode 2 (expected 0 to 3 quantized, 0 or 1 "
                 "float32, 0 float64)");
   bad = bytes;
   bad[section + 1] = 25;
