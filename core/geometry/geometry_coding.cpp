@@ -183,7 +183,7 @@ std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& pla
     for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[p.vertex][k], grid_prediction(g, k, mask, top[k]), top[k]);
     const geometry::NormalAxis axis = normal_axes ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
     correctors.encode(encoder, p.rule, permuted(g.spreads, axis), axis.to_coded(d));
-    if (normal_axes) normal_chooser.learn(p, axis, d);
+    if (normal_axes) normal_chooser.learn(geometry::NormalAxisChooser::class_of(p), axis, d);
   }
   return encoder.finish();
 }
@@ -466,7 +466,7 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
       const geometry::NormalAxis axis =
           normal_axes && rule == p.rule ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
       const std::array<std::int64_t, 3> d = axis.from_coded(correctors.decode(decoder, rule, permuted(g.spreads, axis)));
-      normal_chooser.learn(p, axis, d);
+      if (normal_axes) normal_chooser.learn(geometry::NormalAxisChooser::class_of(p), axis, d);
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1;
         std::int64_t value = grid_prediction(g, k, mask, top[k]) + d[k];

@@ -60,23 +60,19 @@ std::array<std::int64_t, 3> NormalAxis::from_coded(const std::array<std::int64_t
   return d;
 }
 
-int NormalAxisChooser::class_of(const PlannedVertex& p) {
-  return p.rule == Rule::within ? 0 : p.count == 1 ? 1 : 2;
+NormalAxisChooser::Class NormalAxisChooser::class_of(const PlannedVertex& p) {
+  return p.rule == Rule::within ? kWithin : p.count == 1 ? kAcrossOne : kAcrossSeveral;
 }
 
-NormalAxis NormalAxisChooser::axis_for(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& grid) const {
+NormalAxis NormalAxisChooser::axis_for(const PlaneTriangle* triangles, int count, Class cls) const {
   NormalAxis axis;
-  if (p.rule != Rule::within && p.rule != Rule::across) return axis;
   Vector sum{}, first{};
-  for (int c = 0; c < p.count; ++c) {
-    const Candidate& candidate = p.candidates[c];
-    const auto& p1 = grid[candidate.p1];
-    const auto& p2 = grid[candidate.p2];
-    const auto& p3 = grid[candidate.p3];
+  for (int t = 0; t < count; ++t) {
+    const PlaneTriangle& triangle = triangles[t];
     Vector u, w;  // p1 - p2 and p3 - p2, below 2^24 in magnitude: the cross product below 2^49
     for (int k = 0; k < 3; ++k) {
-      u[k] = std::int64_t(p1[k]) - std::int64_t(p2[k]);
-      w[k] = std::int64_t(p3[k]) - std::int64_t(p2[k]);
+      u[k] = triangle.p1[k] - triangle.p2[k];
+      w[k] = triangle.p3[k] - triangle.p2[k];
     }
     const Vector n = reduced({u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}, 20);
     if (n == Vector{}) continue;
@@ -90,14 +86,25 @@ NormalAxis NormalAxisChooser::axis_for(const PlannedVertex& p, const std::vector
   if (sum[c] == 0) return axis;
   axis.normal = sum;
   axis.order = c == 0 ? std::array<int, 3>{1, 2, 0} : c == 1 ? std::array<int, 3>{0, 2, 1} : std::array<int, 3>{0, 1, 2};
-  const Widths& widths = widths_[class_of(p)];
+  const Widths& widths = widths_[cls];
   axis.predicts = widths.predicted16 < widths.plain16;
   return axis;
 }
 
-void NormalAxisChooser::learn(const PlannedVertex& p, const NormalAxis& axis, const std::array<std::int64_t, 3>& d) {
+NormalAxis NormalAxisChooser::axis_for(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& grid) const {
+  if (p.rule != Rule::within && p.rule != Rule::across) return {};
+  PlaneTriangle triangles[kMaxCandidates];
+  const auto point = [&](std::uint32_t v) {
+    return std::array<std::int64_t, 3>{grid[v][0], grid[v][1], grid[v][2]};
+  };
+  for (int c = 0; c < p.count; ++c)
+    triangles[c] = {point(p.candidates[c].p1), point(p.candidates[c].p2), point(p.candidates[c].p3)};
+  return axis_for(triangles, p.count, class_of(p));
+}
+
+void NormalAxisChooser::learn(Class cls, const NormalAxis& axis, const std::array<std::int64_t, 3>& d) {
   if (!axis.has_normal()) return;
-  Widths& widths = widths_[class_of(p)];
+  Widths& widths = widths_[cls];
   const std::int64_t plain = d[axis.order[2]];
   const std::int64_t predicted = plain - axis.prediction(d[axis.order[0]], d[axis.order[1]]);
   widths.plain16 += (16 * width_of(plain) - widths.plain16) / 16;

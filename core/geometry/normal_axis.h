@@ -33,24 +33,36 @@ struct NormalAxis {
   std::array<std::int64_t, 3> from_coded(const std::array<std::int64_t, 3>& coded) const;
 };
 
-// Whether predicting the normal axis' corrector has paid, per class of position (WITHIN,
-// ACROSS from one parallelogram, ACROSS from several): running averages of the corrector's bit
-// width with and without the prediction, both known to both sides after each position.
+// A triangle whose plane a prediction was made in: the normal is (p1 - p2) x (p3 - p2). Grid
+// integers below 2^24.
+struct PlaneTriangle {
+  std::array<std::int64_t, 3> p1, p2, p3;
+};
+
+// Whether predicting the normal axis' corrector has paid, per class of position: running
+// averages of the corrector's bit width with and without the prediction, both known to both
+// sides after each position.
 class NormalAxisChooser {
  public:
-  // The plane of a WITHIN or ACROSS position's predictions (the sum of its candidates' triangle
-  // normals (p1 - p2) x (p3 - p2), each reduced below 2^20 and turned to agree with the first),
-  // and whether to predict; other rules and degenerate triangles give no normal.
+  // WITHIN; ACROSS from one parallelogram (the streaming coder's ADD too); from several.
+  enum Class : int { kWithin = 0, kAcrossOne = 1, kAcrossSeveral = 2 };
+  static constexpr int kClasses = 3;
+
+  // The plane of `triangles` (the sum of their normals, each reduced below 2^20 and turned to
+  // agree with the first) and whether to predict; degenerate triangles give no normal.
+  NormalAxis axis_for(const PlaneTriangle* triangles, int count, Class c) const;
+  // The same for a WITHIN or ACROSS position of the plan (its candidates' triangles); other
+  // rules give no normal.
   NormalAxis axis_for(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& grid) const;
+  static Class class_of(const PlannedVertex& p);
   // After coding the position's correctors d (x y z).
-  void learn(const PlannedVertex& p, const NormalAxis& axis, const std::array<std::int64_t, 3>& d);
+  void learn(Class c, const NormalAxis& axis, const std::array<std::int64_t, 3>& d);
 
  private:
-  static int class_of(const PlannedVertex& p);
   struct Widths {
     std::int32_t plain16 = 0, predicted16 = 0;  // running average bit widths, in 1/16 bits
   };
-  Widths widths_[3];
+  Widths widths_[kClasses];
 };
 
 }  // namespace ps::geometry

@@ -19,7 +19,7 @@ namespace ps::streamcode {
 // symbol's the face's op; models.h). Version 3 moved a face's corners to the newest end of the
 // active order (boundary.h). Version 2 and 3 files (activation order; the narrow contexts)
 // still decode.
-inline constexpr std::uint16_t kVersion = 4, kOldestVersion = 2;
+inline constexpr std::uint16_t kVersion = 5, kOldestVersion = 2;
 inline constexpr std::uint32_t kMaxBlockOps = 1u << 20;
 
 struct FileHeader {

@@ -30,6 +30,7 @@ class Decoder {
                                             : Positions::quantized(reader.header().box, reader.header().bits)) {
     boundary_.move_to_front = reader.header().version >= 3;
     models_.wide_contexts = reader.header().version >= 4;
+    models_.normal_axis = reader.header().version >= 5 && reader.header().bits != 0;
   }
 
   StreamDecodeResult run() {
@@ -113,12 +114,15 @@ class Decoder {
     }
   }
 
-  Grid decode_position(const Grid& prediction, Rule rule) {
+  Grid decode_position(const Grid& prediction, Rule rule, const geometry::PlaneTriangle* plane = nullptr) {
     // Three corrector symbols of 32-symbol models, each keeping at least 1/65536 of the range,
     // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
     // bounds what a hostile block can make the decoder allocate.
     if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
-    const std::array<std::int64_t, 3> d = models_.correctors.decode(*decoder_, rule, Models::kOnePrediction);
+    const auto cls = rule == Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
+    const geometry::NormalAxis axis = models_.axis_for(plane, cls);
+    const std::array<std::int64_t, 3> d = axis.from_coded(models_.correctors.decode(*decoder_, rule, Models::kOnePrediction));
+    models_.normal_axes.learn(cls, axis, d);
     Grid g;
     if (!positions_.apply(prediction, d, g)) damaged("a position off the grid");
     positions_.learn(g);
@@ -133,8 +137,8 @@ class Decoder {
     return boundary_.active_vertex(index);
   }
 
-  std::uint32_t decode_new(const Grid& prediction, Rule rule) {
-    const Grid g = decode_position(prediction, rule);
+  std::uint32_t decode_new(const Grid& prediction, Rule rule, const geometry::PlaneTriangle* plane = nullptr) {
+    const Grid g = decode_position(prediction, rule, plane);
     if (vertices_ >= 0xFFFFFFFFull) damaged("more vertices than a stream can number");
     sink_.vertex(positions_.value(g));
     return boundary_.add_vertex(g, vertices_++);
@@ -191,7 +195,8 @@ class Decoder {
         const Grid across = boundary_.edge(he).across;
         const Grid prediction = n == 3 ? positions_.parallelogram(position(0), position(1), across)
                                        : positions_.parallelogram(position(1), position(1), across);
-        named_[2] = decode_new(prediction, Rule::across);
+        const geometry::PlaneTriangle plane = positions_.plane(position(0), across, position(1));
+        named_[2] = decode_new(prediction, Rule::across, &plane);
       } else if (op == kJoin) {
         named_[2] = decode_old(kJoin, 2);
       } else {
@@ -201,12 +206,15 @@ class Decoder {
     }
     for (std::size_t j = first; j < n; ++j) {
       const std::uint32_t next = models_.next_model(op, j + 1 == n).decode(*decoder_);
-      if (next == kNew)
-        named_[j] = decode_new(positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)), Rule::within);
-      else if (next == kAlong)
+      if (next == kNew) {
+        const geometry::PlaneTriangle plane = positions_.plane(position(j - 1), position(j - 2), position(j - 3));
+        named_[j] = decode_new(positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)),
+                               Rule::within, &plane);
+      } else if (next == kAlong) {
         named_[j] = boundary_.edge(choose(boundary_.vertex(named_[j - 1]).incoming)).from;
-      else
+      } else {
         named_[j] = decode_old(op, j);
+      }
       check_bytes();
     }
     boundary_.add_face(named_);

@@ -85,6 +85,7 @@ class Encoder final : public StreamEncoder {
           throw Error(source_, Location::none(), "the stream header's bounding box's extent must be finite (max - min overflows)");
       positions_ = Positions::quantized(file.box, options_.bits);
     }
+    models_.normal_axis = options_.bits != 0;
     file.vertices = header.vertex_count;
     file.faces = header.face_count;
     file.faces_per_block = options_.faces_per_block;
@@ -216,10 +217,15 @@ class Encoder final : public StreamEncoder {
   }
 
   // The input position at the current state (the float mode's step moves), coded.
-  Grid code_position(const std::array<double, 3>& position, const Grid& prediction, Rule rule) {
+  Grid code_position(const std::array<double, 3>& position, const Grid& prediction, Rule rule,
+                     const geometry::PlaneTriangle* plane = nullptr) {
     const double before = encoder_.bits_spent();
     const Grid g = positions_.represent(position);
-    models_.correctors.encode(encoder_, rule, Models::kOnePrediction, positions_.corrector(g, prediction));
+    const Corrector d = positions_.corrector(g, prediction);
+    const auto cls = rule == Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
+    const geometry::NormalAxis axis = models_.axis_for(plane, cls);
+    models_.correctors.encode(encoder_, rule, Models::kOnePrediction, axis.to_coded(d));
+    models_.normal_axes.learn(cls, axis, d);
     charge(rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
            : rule == Rule::across ? &StreamCodeBits::across : &StreamCodeBits::within);
     positions_.learn(g);
@@ -240,9 +246,10 @@ class Encoder final : public StreamEncoder {
   }
 
   // A new corner: its position, then it joins the active set.
-  std::uint32_t code_new(StreamIndex input, const Grid& prediction, Rule rule) {
+  std::uint32_t code_new(StreamIndex input, const Grid& prediction, Rule rule,
+                         const geometry::PlaneTriangle* plane = nullptr) {
     InputVertex* v = inputs_.find(input);
-    const Grid g = code_position(pending_[v->pending].position, prediction, rule);
+    const Grid g = code_position(pending_[v->pending].position, prediction, rule, plane);
     free_pending_.push_back(v->pending);
     v->pending = kNone;
     v->slot = boundary_.add_vertex(g, stats_.vertices++);
@@ -370,7 +377,8 @@ class Encoder final : public StreamEncoder {
         const Grid& across = boundary_.edge(he).across;
         const Grid prediction = n == 3 ? positions_.parallelogram(position(0), position(1), across)
                                        : positions_.parallelogram(position(1), position(1), across);
-        named_[2] = code_new(rotated_[2], prediction, Rule::across);
+        const geometry::PlaneTriangle plane = positions_.plane(position(0), across, position(1));
+        named_[2] = code_new(rotated_[2], prediction, Rule::across, &plane);
         ++stats_.add;
       } else if (op == kJoin) {
         named_[2] = slot_of(rotated_[2]);
@@ -388,7 +396,9 @@ class Encoder final : public StreamEncoder {
       if (!active_now(rotated_[j])) {
         model.encode(encoder_, kNew);
         charge(&StreamCodeBits::next);
-        named_[j] = code_new(rotated_[j], positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)), Rule::within);
+        const geometry::PlaneTriangle plane = positions_.plane(position(j - 1), position(j - 2), position(j - 3));
+        named_[j] = code_new(rotated_[j], positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)),
+                             Rule::within, &plane);
         continue;
       }
       named_[j] = slot_of(rotated_[j]);

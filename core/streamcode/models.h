@@ -10,6 +10,7 @@
 
 #include "core/coding/coding.h"
 #include "core/geometry/corrector_coder.h"
+#include "core/geometry/normal_axis.h"
 #include "core/streamcode/boundary.h"
 
 namespace ps::streamcode {
@@ -66,6 +67,15 @@ struct Models {
   geometry::CorrectorCoder correctors;
   // One parallelogram per position here: no spread context (core/geometry's SPREAD).
   static constexpr geometry::CorrectorCoder::Spreads kOnePrediction{};
+  // Version 5, lossy modes: core/geometry's normal axis for parallelogram predictions (ADD: the
+  // across triangle's plane, class ACROSS from one; polygon corners: the three corners before,
+  // class WITHIN).
+  bool normal_axis = true;
+  geometry::NormalAxisChooser normal_axes;
+  // The normal axis of a position predicted in `plane` (nullptr: none), and learning from it.
+  geometry::NormalAxis axis_for(const geometry::PlaneTriangle* plane, geometry::NormalAxisChooser::Class c) const {
+    return normal_axis && plane ? normal_axes.axis_for(plane, 1, c) : geometry::NormalAxis{};
+  }
 
   Op previous_op = kStart, op_before = kStart;
   int previous_edge = kEdgeClasses - 1;

@@ -33,6 +33,7 @@
 #include <optional>
 
 #include "core/geometry/geometry.h"
+#include "core/geometry/normal_axis.h"
 #include "core/stream/stream.h"
 #include "core/streamcode/boundary.h"
 
@@ -69,6 +70,10 @@ class Positions {
     }
     return float_parallelogram(a, b, c);
   }
+  // A coded value as a point of the linear grid the correctors count in, for the normal axis
+  // (version 5): mode 1 the grid integers; mode 2 lossy the codes at the current step, clamped
+  // to +-2^24 (beyond T codes count floats, not steps: a rough point is still a valid plane).
+  geometry::PlaneTriangle plane(const Grid& p1, const Grid& p2, const Grid& p3) const;
   // actual - prediction, wrapped.
   Corrector corrector(const Grid& actual, const Grid& prediction) const;
   // prediction + d; false when the result is not a coded value (damaged input).

@@ -55,13 +55,18 @@
 //             2 c1 - across; later polygon corners by c(i) - c(i-1) + c(i-2); START corners
 //             by delta from the previous corner, the first by the last coded position.
 //             Correctors wrapped into each axis' range, coded by core/geometry's CorrectorCoder.
+//             Version 5, lossy modes: core/geometry's NORMAL AXIS (geometry.h) for the
+//             parallelograms, the plane of the triangle (c0, across, c1) for ADD (class ACROSS
+//             from one) and of (c(i-1), c(i-2), c(i-3)) for later polygon corners (class WITHIN);
+//             points are mode 1's grid integers, mode 2's codes at the current step clamped to
+//             +-2^24. START, LONE and lossless positions keep x y z.
 //
 // ---------------------------------------------------------------------------------------
-// FILE FORMAT (".pss" by convention; little-endian; version 4; version 3 files, with the
-// narrower op and edge contexts, and version 2 files, whose active order was also the order of
-// activation, still decode; version 1, whose active indices shared one width model, is refused;
-// nothing was released with it)
-//   header   "PSSC", u16 version = 4 (2 and 3 read too), u8 mode = 1 (quantized) or 2
+// FILE FORMAT (".pss" by convention; little-endian; version 5; version 4 files, without the
+// normal axis, version 3 files, with the narrower op and edge contexts, and version 2 files,
+// whose active order was also the order of activation, still decode; version 1, whose active
+// indices shared one width model, is refused; nothing was released with it)
+//   header   "PSSC", u16 version = 5 (2 to 4 read too), u8 mode = 1 (quantized) or 2
 //            (bounding-box-less float, core/streamcode/positions.h), u8 bits (8..24; mode 2 also 0 = lossless float32),
 //            mode 1 only: 6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
 //            (UINT64_MAX = unknown), u32 faces per block (1..2^20), u32 comment count C,

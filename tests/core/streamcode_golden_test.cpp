@@ -133,35 +133,38 @@ TEST(StreamCodeGolden, LosslessTorusDecodesBitExact) {
   test::expect_same_stream(mesh, decoded, 0);
 }
 
-// Older format versions still decode to the same events: version 3 (the narrower op and edge
-// contexts) and version 2 (also activation-order indices, before move to front).
+// Older format versions still decode to the same events: version 4 (before the normal axis),
+// version 3 (the narrower op and edge contexts) and version 2 (also activation-order indices,
+// before move to front).
 TEST(StreamCodeGolden, OlderVersionsStillDecode) {
-  test::RecordingSink v2, v3, v4;
+  test::RecordingSink v2, v3, v4, v5;
   decode_stream_code(read_bytes(golden("golden_hand_v2.pss")), "v2.pss", v2);
   decode_stream_code(read_bytes(golden("golden_hand_v3.pss")), "v3.pss", v3);
-  decode_stream_code(read_bytes(golden("golden_hand.pss")), "v4.pss", v4);
-  EXPECT_EQ(v2.events, v4.events);
-  EXPECT_EQ(v3.events, v4.events);
+  decode_stream_code(read_bytes(golden("golden_hand_v4.pss")), "v4.pss", v4);
+  decode_stream_code(read_bytes(golden("golden_hand.pss")), "v5.pss", v5);
+  EXPECT_EQ(v2.events, v5.events);
+  EXPECT_EQ(v3.events, v5.events);
+  EXPECT_EQ(v4.events, v5.events);
   const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
-  for (const char* old : {"golden_torus_v2.pss", "golden_torus_v3.pss"}) {
+  for (const char* old : {"golden_torus_v2.pss", "golden_torus_v3.pss", "golden_torus_v4.pss"}) {
     SCOPED_TRACE(old);
     const test::DecodedStream decoded = test::decode_all(read_bytes(golden(old)));
     test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
   }
 }
 
-// The version-4 contexts are what the current encoder writes: the hand stream and the torus
-// differ from their version-3 bytes (the version field and the coded streams), so the goldens
-// above freeze version 4 and not a copy of version 3.
-TEST(StreamCodeGolden, CurrentVersionIsFourAndDiffersFromThree) {
+// Version 5 (the normal axis) is what the current encoder writes: the hand stream and the
+// torus differ from their version-4 bytes (the version field and the coded streams), so the
+// goldens above freeze version 5 and not a copy of version 4.
+TEST(StreamCodeGolden, CurrentVersionIsFiveAndDiffersFromFour) {
   for (const std::string name : {"golden_hand", "golden_torus"}) {
     SCOPED_TRACE(name);
-    const std::vector<std::uint8_t> v4 = read_bytes(golden(name + ".pss")), v3 = read_bytes(golden(name + "_v3.pss"));
+    const std::vector<std::uint8_t> v5 = read_bytes(golden(name + ".pss")), v4 = read_bytes(golden(name + "_v4.pss"));
+    ASSERT_GE(v5.size(), 6u);
     ASSERT_GE(v4.size(), 6u);
-    ASSERT_GE(v3.size(), 6u);
+    EXPECT_EQ(v5[4] | v5[5] << 8, 5);
     EXPECT_EQ(v4[4] | v4[5] << 8, 4);
-    EXPECT_EQ(v3[4] | v3[5] << 8, 3);
-    EXPECT_FALSE(std::equal(v4.begin() + 6, v4.end(), v3.begin() + 6, v3.end()));
+    EXPECT_FALSE(std::equal(v5.begin() + 6, v5.end(), v4.begin() + 6, v4.end()));
   }
 }
 

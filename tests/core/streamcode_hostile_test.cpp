@@ -118,7 +118,7 @@ TEST(StreamCodeHostile, MessagesNameWhatIsWrong) {
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 0: not a streaming-coded mesh (expected the magic PSSC)");
   copy = bytes;
   copy[4] = 9;
-  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 4: unsupported streaming-coder version 9 (this build reads versions 2 to 4)");
+  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 4: unsupported streaming-coder version 9 (this build reads versions 2 to 5)");
   copy = bytes;
   copy[6] = 3;
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 6: unknown position mode 3 (expected 1, quantized, or 2, float)");
