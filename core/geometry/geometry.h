@@ -77,11 +77,12 @@
 // w (adaptive: the high bits), up to three bits below its leading one (adaptive, per w), the
 // remaining low bits raw, and the sign (adaptive).
 //
-// NORMAL AXIS (revision 3, quantized). For a WITHIN or ACROSS position, N = the sum over its
-// candidates of the triangle normals (p1 - p2) x (p3 - p2) (grid integers; each reduced by
-// shifting its components' magnitudes right until all are below 2^20, zero ones skipped, and
-// negated where its dot product with the first non-zero one is negative). The normal axis c
-// is the largest |N_c| (ties: the lower axis); with N = 0 nothing changes. Otherwise the
+// NORMAL AXIS (revision 3, quantized). For a WITHIN or ACROSS position, S = the sum over its
+// candidates of the triangle normals (p1 - p2) x (p3 - p2) (exact grid integers; zero ones
+// skipped, each negated where its dot product with the first non-zero one is negative). The
+// normal axis c is the largest |S_c| (ties: the lower axis); with S = 0 nothing changes. N is
+// S with its components' magnitudes shifted right by the same amount until all are below
+// 2^22 (truncating; signs kept). Otherwise the
 // correctors are coded in the order a, b, c (a < b the other two), the models, spreads and
 // contexts of the first, second and third slot applying to them in that order. Per class
 // (WITHIN; ACROSS with one candidate; ACROSS with several) both sides keep two running bit

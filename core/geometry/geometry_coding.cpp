@@ -181,7 +181,7 @@ std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& pla
     }
     std::array<std::int64_t, 3> d;
     for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[p.vertex][k], grid_prediction(g, k, mask, top[k]), top[k]);
-    const geometry::NormalAxis axis = normal_axes ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
+    geometry::NormalAxis axis = normal_axes ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
     correctors.encode(encoder, p.rule, permuted(g.spreads, axis), axis.to_coded(d));
     if (normal_axes) normal_chooser.learn(geometry::NormalAxisChooser::class_of(p), axis, d);
   }
@@ -463,7 +463,7 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         ++selections;
         subsets += mask != all_candidates(g);
       }
-      const geometry::NormalAxis axis =
+      geometry::NormalAxis axis =
           normal_axes && rule == p.rule ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
       const std::array<std::int64_t, 3> d = axis.from_coded(correctors.decode(decoder, rule, permuted(g.spreads, axis)));
       if (normal_axes) normal_chooser.learn(geometry::NormalAxisChooser::class_of(p), axis, d);

@@ -23,7 +23,14 @@ Vector reduced(Vector v, int bits) {
   return v;
 }
 
-std::int64_t dot(const Vector& a, const Vector& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+// GCC's and Clang's 128-bit integer (__extension__: not ISO C++, which -Wpedantic reports).
+__extension__ using Wide = __int128;
+
+// Whether a . b < 0, exactly: the components reach 2^51, their products 2^102.
+bool opposed(const Vector& a, const Vector& b) {
+  const Wide dot = static_cast<Wide>(a[0]) * b[0] + static_cast<Wide>(a[1]) * b[1] + static_cast<Wide>(a[2]) * b[2];
+  return dot < 0;
+}
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
@@ -32,6 +39,27 @@ std::int64_t clamped(std::int64_t x) { return x < -kLimit ? -kLimit : x > kLimit
 std::int32_t width_of(std::int64_t d) {
   return static_cast<std::int32_t>(std::bit_width(static_cast<std::uint64_t>(d < 0 ? -d : d)));
 }
+
+// The running sum of a position's triangle normals, each turned to agree with the first
+// non-zero one. |p| <= 2^24: differences below 2^25, each normal's components below 2^51, the
+// sum of four below 2^53.
+struct NormalSum {
+  Vector sum{}, first{};
+  bool any = false;
+  template <typename Point>
+  void add(const Point& p1, const Point& p2, const Point& p3) {
+    const std::int64_t u0 = std::int64_t(p1[0]) - p2[0], u1 = std::int64_t(p1[1]) - p2[1], u2 = std::int64_t(p1[2]) - p2[2];
+    const std::int64_t w0 = std::int64_t(p3[0]) - p2[0], w1 = std::int64_t(p3[1]) - p2[1], w2 = std::int64_t(p3[2]) - p2[2];
+    const Vector n = {u1 * w2 - u2 * w1, u2 * w0 - u0 * w2, u0 * w1 - u1 * w0};
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) return;
+    if (!any) {
+      first = n;
+      any = true;
+    }
+    const bool flip = opposed(n, first);  // a plane has no side: the candidates' orders differ
+    for (int k = 0; k < 3; ++k) sum[k] += flip ? -n[k] : n[k];
+  }
+};
 
 }  // namespace
 
@@ -46,69 +74,67 @@ std::int64_t NormalAxis::prediction(std::int64_t d_a, std::int64_t d_b) const {
   return clamped(floor_div(2 * numerator + n_c, 2 * n_c));
 }
 
-std::array<std::int64_t, 3> NormalAxis::to_coded(const std::array<std::int64_t, 3>& d) const {
+std::array<std::int64_t, 3> NormalAxis::to_coded(const std::array<std::int64_t, 3>& d) {
   std::array<std::int64_t, 3> coded = {d[order[0]], d[order[1]], d[order[2]]};
-  if (predicts) coded[2] -= prediction(coded[0], coded[1]);
+  if (!has_normal()) return coded;
+  in_plane = prediction(coded[0], coded[1]);
+  if (predicts) coded[2] -= in_plane;
   return coded;
 }
 
-std::array<std::int64_t, 3> NormalAxis::from_coded(const std::array<std::int64_t, 3>& coded) const {
+std::array<std::int64_t, 3> NormalAxis::from_coded(const std::array<std::int64_t, 3>& coded) {
   std::array<std::int64_t, 3> d{};
   d[order[0]] = coded[0];
   d[order[1]] = coded[1];
-  d[order[2]] = coded[2] + (predicts ? prediction(coded[0], coded[1]) : 0);
+  d[order[2]] = coded[2];
+  if (!has_normal()) return d;
+  in_plane = prediction(coded[0], coded[1]);
+  if (predicts) d[order[2]] += in_plane;
   return d;
 }
+
+namespace {
+
+NormalAxis axis_of(const NormalSum& normals, bool predicts) {
+  NormalAxis axis;
+  const Vector& sum = normals.sum;
+  int c = 0;  // the largest component (ties: the lower axis)
+  for (int k = 1; k < 3; ++k)
+    if (std::llabs(sum[k]) > std::llabs(sum[c])) c = k;
+  if (sum[c] == 0) return axis;
+  axis.normal = reduced(sum, 22);
+  axis.order = c == 0 ? std::array<int, 3>{1, 2, 0} : c == 1 ? std::array<int, 3>{0, 2, 1} : std::array<int, 3>{0, 1, 2};
+  axis.predicts = predicts;
+  return axis;
+}
+
+}  // namespace
 
 NormalAxisChooser::Class NormalAxisChooser::class_of(const PlannedVertex& p) {
   return p.rule == Rule::within ? kWithin : p.count == 1 ? kAcrossOne : kAcrossSeveral;
 }
 
 NormalAxis NormalAxisChooser::axis_for(const PlaneTriangle* triangles, int count, Class cls) const {
-  NormalAxis axis;
-  Vector sum{}, first{};
-  for (int t = 0; t < count; ++t) {
-    const PlaneTriangle& triangle = triangles[t];
-    Vector u, w;  // p1 - p2 and p3 - p2, below 2^24 in magnitude: the cross product below 2^49
-    for (int k = 0; k < 3; ++k) {
-      u[k] = triangle.p1[k] - triangle.p2[k];
-      w[k] = triangle.p3[k] - triangle.p2[k];
-    }
-    const Vector n = reduced({u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}, 20);
-    if (n == Vector{}) continue;
-    if (first == Vector{}) first = n;
-    const bool flip = dot(n, first) < 0;  // a plane has no side: the candidates' orders differ
-    for (int k = 0; k < 3; ++k) sum[k] += flip ? -n[k] : n[k];
-  }
-  int c = 0;  // the largest component (ties: the lower axis)
-  for (int k = 1; k < 3; ++k)
-    if (std::llabs(sum[k]) > std::llabs(sum[c])) c = k;
-  if (sum[c] == 0) return axis;
-  axis.normal = sum;
-  axis.order = c == 0 ? std::array<int, 3>{1, 2, 0} : c == 1 ? std::array<int, 3>{0, 2, 1} : std::array<int, 3>{0, 1, 2};
+  NormalSum normals;
+  for (int t = 0; t < count; ++t) normals.add(triangles[t].p1, triangles[t].p2, triangles[t].p3);
   const Widths& widths = widths_[cls];
-  axis.predicts = widths.predicted16 < widths.plain16;
-  return axis;
+  return axis_of(normals, widths.predicted16 < widths.plain16);
 }
 
 NormalAxis NormalAxisChooser::axis_for(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& grid) const {
   if (p.rule != Rule::within && p.rule != Rule::across) return {};
-  PlaneTriangle triangles[kMaxCandidates];
-  const auto point = [&](std::uint32_t v) {
-    return std::array<std::int64_t, 3>{grid[v][0], grid[v][1], grid[v][2]};
-  };
-  for (int c = 0; c < p.count; ++c)
-    triangles[c] = {point(p.candidates[c].p1), point(p.candidates[c].p2), point(p.candidates[c].p3)};
-  return axis_for(triangles, p.count, class_of(p));
+  NormalSum normals;
+  for (int c = 0; c < p.count; ++c) normals.add(grid[p.candidates[c].p1], grid[p.candidates[c].p2], grid[p.candidates[c].p3]);
+  const Widths& widths = widths_[class_of(p)];
+  return axis_of(normals, widths.predicted16 < widths.plain16);
 }
 
 void NormalAxisChooser::learn(Class cls, const NormalAxis& axis, const std::array<std::int64_t, 3>& d) {
   if (!axis.has_normal()) return;
   Widths& widths = widths_[cls];
   const std::int64_t plain = d[axis.order[2]];
-  const std::int64_t predicted = plain - axis.prediction(d[axis.order[0]], d[axis.order[1]]);
   widths.plain16 += (16 * width_of(plain) - widths.plain16) / 16;
-  widths.predicted16 += (16 * width_of(predicted) - widths.predicted16) / 16;
+  widths.predicted16 += (16 * width_of(plain - axis.in_plane) - widths.predicted16) / 16;
 }
 
 }  // namespace ps::geometry

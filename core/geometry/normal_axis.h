@@ -23,18 +23,20 @@ struct NormalAxis {
   std::array<int, 3> order{0, 1, 2};
   std::array<std::int64_t, 3> normal{};  // each component below 2^22; all 0: no normal
   bool predicts = false;                  // whether the normal axis' corrector is predicted
+  // The in-plane prediction of the last to_coded / from_coded (with a normal), for learning.
+  std::int64_t in_plane = 0;
 
   bool has_normal() const { return normal[order[2]] != 0; }
   // The normal axis corrector's prediction from the two others: the offset (d_a, d_b, t) in
   // the plane, t = round(-(n_a d_a + n_b d_b) / n_c), inputs and result clamped to +-2^24.
   std::int64_t prediction(std::int64_t d_a, std::int64_t d_b) const;
   // d (x y z) as coded: in `order`, the last less its prediction when `predicts`; and back.
-  std::array<std::int64_t, 3> to_coded(const std::array<std::int64_t, 3>& d) const;
-  std::array<std::int64_t, 3> from_coded(const std::array<std::int64_t, 3>& coded) const;
+  std::array<std::int64_t, 3> to_coded(const std::array<std::int64_t, 3>& d);
+  std::array<std::int64_t, 3> from_coded(const std::array<std::int64_t, 3>& coded);
 };
 
 // A triangle whose plane a prediction was made in: the normal is (p1 - p2) x (p3 - p2). Grid
-// integers below 2^24.
+// integers, |p| <= 2^24.
 struct PlaneTriangle {
   std::array<std::int64_t, 3> p1, p2, p3;
 };
@@ -48,14 +50,14 @@ class NormalAxisChooser {
   enum Class : int { kWithin = 0, kAcrossOne = 1, kAcrossSeveral = 2 };
   static constexpr int kClasses = 3;
 
-  // The plane of `triangles` (the sum of their normals, each reduced below 2^20 and turned to
-  // agree with the first) and whether to predict; degenerate triangles give no normal.
+  // The plane of `triangles` (the sum of their normals, each turned to agree with the first,
+  // then reduced below 2^22) and whether to predict; degenerate triangles give no normal.
   NormalAxis axis_for(const PlaneTriangle* triangles, int count, Class c) const;
   // The same for a WITHIN or ACROSS position of the plan (its candidates' triangles); other
   // rules give no normal.
   NormalAxis axis_for(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& grid) const;
   static Class class_of(const PlannedVertex& p);
-  // After coding the position's correctors d (x y z).
+  // After coding the position's correctors d (x y z) through `axis`.
   void learn(Class c, const NormalAxis& axis, const std::array<std::int64_t, 3>& d);
 
  private:

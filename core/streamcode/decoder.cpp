@@ -120,7 +120,7 @@ class Decoder {
     // bounds what a hostile block can make the decoder allocate.
     if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
     const auto cls = rule == Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
-    const geometry::NormalAxis axis = models_.axis_for(plane, cls);
+    geometry::NormalAxis axis = models_.axis_for(plane, cls);
     const std::array<std::int64_t, 3> d = axis.from_coded(models_.correctors.decode(*decoder_, rule, Models::kOnePrediction));
     models_.normal_axes.learn(cls, axis, d);
     Grid g;

@@ -223,7 +223,7 @@ class Encoder final : public StreamEncoder {
     const Grid g = positions_.represent(position);
     const Corrector d = positions_.corrector(g, prediction);
     const auto cls = rule == Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
-    const geometry::NormalAxis axis = models_.axis_for(plane, cls);
+    geometry::NormalAxis axis = models_.axis_for(plane, cls);
     models_.correctors.encode(encoder_, rule, Models::kOnePrediction, axis.to_coded(d));
     models_.normal_axes.learn(cls, axis, d);
     charge(rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
