@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "core/coding/coding.h"
+#include "core/geometry/geometry.h"
+#include "core/geometry/normal_axis.h"
 
 namespace ps::geometry {
 
@@ -42,6 +44,24 @@ class ReferenceCoder {
   BitModel near_;
   SymbolModel width_{34};  // zigzag of a difference of two 32-bit indices: widths 0 .. 33
   std::int64_t previous_ = 0;
+};
+
+// The surface around each referenced position, for a NEAR offset's normal axis (revision 3):
+// the free points of a scan lie on the surface next to their reference, so their offset is
+// nearly in its tangent plane. Per position, its first kMaxFaces corners (in face order) with
+// their cycle neighbours; built from the faces in linear time, only when some position is free.
+class ReferencePlanes {
+ public:
+  static constexpr int kMaxFaces = 16;
+  ReferencePlanes(std::uint32_t vertex_count, GeometryFaces faces);
+  // The triangles (previous corner, r, next corner) of the faces around r, at most kMaxFaces;
+  // returns how many.
+  int triangles(std::uint32_t r, std::span<const std::array<std::uint32_t, 3>> q,
+                PlaneTriangle (&out)[kMaxFaces]) const;
+
+ private:
+  std::vector<std::uint32_t> start_;                     // position -> first neighbour pair
+  std::vector<std::array<std::uint32_t, 2>> neighbours_;  // (previous, next) per kept corner
 };
 
 }  // namespace ps::geometry

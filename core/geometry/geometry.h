@@ -85,13 +85,17 @@
 // 2^22 (truncating; signs kept). Otherwise the
 // correctors are coded in the order a, b, c (a < b the other two), the models, spreads and
 // contexts of the first, second and third slot applying to them in that order. Per class
-// (WITHIN; ACROSS with one candidate; ACROSS with several) both sides keep two running bit
+// (WITHIN; ACROSS with one candidate; ACROSS with several; NEAR) both sides keep two running bit
 // widths W_plain, W_pred of c's corrector d_c and of d_c - t, where
 // t = floor((2 m + N_c') / (2 N_c')), m = -(N_a d_a' + N_b d_b') (negated both with N_c when
 // N_c < 0, N_c' = |N_c|; d' = d clamped to +-2^24; t clamped to +-2^24): the in-plane
 // prediction of d_c. When W_pred < W_plain the third slot codes d_c - t, else d_c. After each
 // such position W += (16 * bit width - W) / 16 (integers, 1/16 bits, starting at 0). Encoders
 // write revision 3 when it is smaller than revision 1 or 2 of the same positions.
+// A NEAR position's offset is coded the same way (class NEAR, its own pair of widths), its S
+// the sum over the first 16 corners of its reference r in face order (faces of three or more
+// corners) of the normals (previous corner - r) x (next corner - r); a reference in no face
+// has none.
 //
 // LOSSLESS (GeometryOptions::lossless). Float32 positions (every coordinate exactly a float):
 // the same rules predict in floating point (double arithmetic on the decoded floats, rounded

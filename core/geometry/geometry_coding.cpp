@@ -137,14 +137,23 @@ unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32
 }
 
 // The quantized correctors along the plan; `nearest` (per position its nearest referenced
-// one) when some positions are in no face, `normal_axes` for revision 3.
+// one) when some positions are in no face, `planes` with it for revision 3 (`normal_axes`).
+// A NEAR offset's normal axis comes from the faces around its reference.
+geometry::NormalAxis near_axis(const geometry::NormalAxisChooser& chooser, const geometry::ReferencePlanes& planes,
+                               std::uint32_t reference, const std::vector<std::array<std::uint32_t, 3>>& q) {
+  geometry::PlaneTriangle triangles[geometry::ReferencePlanes::kMaxFaces];
+  const int count = planes.triangles(reference, q, triangles);
+  return chooser.axis_for(triangles, count, geometry::NormalAxisChooser::kNear);
+}
+
 struct QuantizedCounts {
   std::uint64_t near = 0, selections = 0, subsets = 0;
 };
 std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& plan,
                                            const std::vector<std::array<std::uint32_t, 3>>& q,
                                            const std::array<std::uint32_t, 3>& top,
-                                           const std::vector<std::uint32_t>* nearest, bool normal_axes,
+                                           const std::vector<std::uint32_t>* nearest,
+                                           const geometry::ReferencePlanes* planes, bool normal_axes,
                                            QuantizedCounts& counts) {
   RangeEncoder encoder;
   CorrectorCoder correctors;
@@ -168,7 +177,13 @@ std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& pla
       const bool near = r != geometry::kNoVertex &&
                         int(references.estimate(r)) + corrector_widths(from_near) < 1 + corrector_widths(from_previous);
       references.encode(encoder, near ? r : geometry::kNoVertex);
-      correctors.encode(encoder, near ? Rule::near : Rule::none, {}, near ? from_near : from_previous);
+      if (near && normal_axes) {
+        geometry::NormalAxis axis = near_axis(normal_chooser, *planes, r, q);
+        correctors.encode(encoder, Rule::near, {}, axis.to_coded(from_near));
+        normal_chooser.learn(geometry::NormalAxisChooser::kNear, axis, from_near);
+      } else {
+        correctors.encode(encoder, near ? Rule::near : Rule::none, {}, near ? from_near : from_previous);
+      }
       counts.near += near;
       continue;
     }
@@ -356,11 +371,13 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     // not catch, so the encoder codes both and the revision says which it kept. Without it,
     // revision 1 where NEAR cannot occur: the same bytes, readable by older decoders.
     const std::vector<std::uint32_t>* near = has_free ? &nearest : nullptr;
-    coded.stream = encode_quantized(plan, q, top, near, false, counts);
+    coded.stream = encode_quantized(plan, q, top, near, nullptr, false, counts);
     coded.revision = has_free ? CodedGeometry::kNearRevision : 1;
     if (options.normal_axis) {
       QuantizedCounts with_axes;
-      std::vector<std::uint8_t> stream = encode_quantized(plan, q, top, near, true, with_axes);
+      const std::optional<geometry::ReferencePlanes> planes =
+          has_free ? std::optional<geometry::ReferencePlanes>(std::in_place, n, faces) : std::nullopt;
+      std::vector<std::uint8_t> stream = encode_quantized(plan, q, top, near, planes ? &*planes : nullptr, true, with_axes);
       if (stream.size() < coded.stream.size()) {
         coded.revision = CodedGeometry::kNormalAxisRevision;
         coded.stream = std::move(stream);
@@ -438,12 +455,14 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     const bool near_coding = coded.revision >= CodedGeometry::kNearRevision;
     const bool normal_axes = coded.revision >= CodedGeometry::kNormalAxisRevision;
     geometry::NormalAxisChooser normal_chooser;
+    std::optional<geometry::ReferencePlanes> planes;  // made at the first NEAR of revision 3
     std::vector<std::uint8_t> decoded(near_coding ? vertex_count : 0, 0);
     ReferenceCoder references;
     geometry::plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) {
       GridCandidates g = grid_candidates(p, q);
       if (coded.revision == 0) g.spreads = {};
       Rule rule = p.rule;
+      std::uint32_t reference = geometry::kNoVertex;
       if (near_coding) {
         if (p.in_no_face) {
           if (const std::optional<std::int64_t> r = references.decode(decoder)) {
@@ -451,7 +470,8 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
               fail(decoder.bytes_read(), "the reference " + std::to_string(*r) + " of free position " +
                                              std::to_string(p.vertex) + " is not a position decoded before it (damaged input)");
             rule = Rule::near;
-            for (int k = 0; k < 3; ++k) g.value[k][0] = q[std::size_t(*r)][k];
+            reference = static_cast<std::uint32_t>(*r);
+            for (int k = 0; k < 3; ++k) g.value[k][0] = q[reference][k];
             g.count = 1;
           }
         }
@@ -463,10 +483,17 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         ++selections;
         subsets += mask != all_candidates(g);
       }
-      geometry::NormalAxis axis =
-          normal_axes && rule == p.rule ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
+      geometry::NormalAxis axis;
+      if (normal_axes && rule == Rule::near) {
+        if (!planes) planes.emplace(vertex_count, faces);
+        axis = near_axis(normal_chooser, *planes, reference, q);
+      } else if (normal_axes) {
+        axis = normal_chooser.axis_for(p, q);
+      }
       const std::array<std::int64_t, 3> d = axis.from_coded(correctors.decode(decoder, rule, permuted(g.spreads, axis)));
-      if (normal_axes) normal_chooser.learn(geometry::NormalAxisChooser::class_of(p), axis, d);
+      if (normal_axes)
+        normal_chooser.learn(rule == Rule::near ? geometry::NormalAxisChooser::kNear : geometry::NormalAxisChooser::class_of(p),
+                             axis, d);
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1;
         std::int64_t value = grid_prediction(g, k, mask, top[k]) + d[k];

@@ -42,7 +42,7 @@ std::int32_t width_of(std::int64_t d) {
 
 // The running sum of a position's triangle normals, each turned to agree with the first
 // non-zero one. |p| <= 2^24: differences below 2^25, each normal's components below 2^51, the
-// sum of four below 2^53.
+// sum of sixteen (ReferencePlanes::kMaxFaces) below 2^55.
 struct NormalSum {
   Vector sum{}, first{};
   bool any = false;

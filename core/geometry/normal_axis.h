@@ -46,9 +46,10 @@ struct PlaneTriangle {
 // sides after each position.
 class NormalAxisChooser {
  public:
-  // WITHIN; ACROSS from one parallelogram (the streaming coder's ADD too); from several.
-  enum Class : int { kWithin = 0, kAcrossOne = 1, kAcrossSeveral = 2 };
-  static constexpr int kClasses = 3;
+  // WITHIN; ACROSS from one parallelogram (the streaming coder's ADD too); from several; a
+  // free position's NEAR offset (the faces around its reference).
+  enum Class : int { kWithin = 0, kAcrossOne = 1, kAcrossSeveral = 2, kNear = 3 };
+  static constexpr int kClasses = 4;
 
   // The plane of `triangles` (the sum of their normals, each turned to agree with the first,
   // then reduced below 2^22) and whether to predict; degenerate triangles give no normal.

@@ -67,7 +67,7 @@ TEST(GeometryFree, FreePositionsNextToTheSurfaceCostFarLessThanTheirRawSize) {
     SCOPED_TRACE(bits);
     ConnectivityStats stats;
     const CodedMesh coded = encode_mesh(with_free, quantized(bits, true), nullptr, &stats);
-    EXPECT_EQ(coded.geometry.revision, CodedGeometry::kNearRevision);
+    EXPECT_GE(coded.geometry.revision, CodedGeometry::kNearRevision);  // 3 where the normal axis pays
     EXPECT_GE(stats.geometry.near, std::uint64_t(kFree * 9 / 10));  // most are coded NEAR
     EXPECT_EQ(stats.geometry.vertices(), with_free.vertex_count());
     // Kept, in input order (keep_order), each within the bound.
@@ -155,11 +155,57 @@ TEST(GeometryFree, AReferenceToAPositionNotDecodedYetIsDamage) {
             "(damaged input)");
 }
 
-// Revision 2's bytes are frozen on a mesh with free positions (quantized, 12 bits).
+// Revision 3 codes a NEAR offset with the normal axis of the faces around its reference: the
+// free points lie next to the surface, so the offset across it is small.
+// The sheet tilted out of the axis planes (rotated 50 degrees about x, then 30 about z), so
+// that no coordinate axis is its normal.
+IndexedMesh tilted(IndexedMesh mesh) {
+  const double a = 50 * M_PI / 180, b = 30 * M_PI / 180;
+  for (auto& p : mesh.positions) {
+    const double y = p[1] * std::cos(a) - p[2] * std::sin(a), z = p[1] * std::sin(a) + p[2] * std::cos(a);
+    p = {p[0] * std::cos(b) - y * std::sin(b), p[0] * std::sin(b) + y * std::cos(b), z};
+  }
+  return mesh;
+}
+
+TEST(GeometryFree, RevisionThreeCodesNearOffsetsInTheirReferencesPlane) {
+  constexpr int kFree = 80;
+  const IndexedMesh with_free = tilted(sheet_with_free_points(24, kFree));
+  IndexedMesh without_free = with_free;
+  without_free.positions.resize(with_free.vertex_count() - kFree);
+  for (const unsigned bits : {12u, 16u}) {
+    SCOPED_TRACE(bits);
+    ConnectivityOptions options = quantized(bits, true);
+    // The cost of the free positions alone (in encode_mesh's order for them, sorted by their
+    // nearest referenced position): the geometry with them less the geometry without.
+    const auto free_cost = [&](bool normal_axis) {
+      options.geometry.normal_axis = normal_axis;
+      const CodedMesh with = encode_mesh(with_free, options), without = encode_mesh(without_free, options);
+      EXPECT_EQ(with.geometry.revision, normal_axis ? CodedGeometry::kNormalAxisRevision : CodedGeometry::kNearRevision);
+      return 8.0 * (double(with.geometry.stream.size()) - double(without.geometry.stream.size())) / kFree;
+    };
+    const double plane = free_cost(true), plain = free_cost(false);
+    std::printf("%u bits: %.1f bits per free position with the normal axis, %.1f without\n", bits, plane, plain);
+    // Measured: 21.9 against 22.4 bits at 12 bits, 42.0 against 43.7 at 16 (80 positions are
+    // few for the adaptive switch to learn from; bun_zipper's 1113 gain 1.4-2 bits each).
+    EXPECT_LT(plane, plain - 0.3);
+    options.geometry.normal_axis = true;
+    const CodedMesh coded = encode_mesh(with_free, options);
+    const IndexedMesh decoded = decode_mesh(read_coded_mesh(write_coded_mesh(coded), "n.pscm"), "n.pscm");
+    ASSERT_EQ(decoded.vertex_count(), with_free.vertex_count());
+    for (std::size_t v = 0; v < with_free.vertex_count(); ++v)
+      for (int k = 0; k < 3; ++k) ASSERT_LE(std::fabs(decoded.positions[v][k] - with_free.positions[v][k]), bound(coded)) << v;
+  }
+}
+
+// Revision 2's bytes are frozen on a mesh with free positions (quantized, 12 bits; without the
+// normal axis, revision 3, which the next golden freezes).
 TEST(GeometryGolden, FreePositionsAt12BitsEncodeByteForByte) {
   const IndexedMesh mesh = sheet_with_free_points(8, 12, 11);
+  GeometryOptions revision2;
+  revision2.normal_axis = false;
   const std::vector<std::uint8_t> bytes =
-      write_geometry_section(encode_geometry(mesh.positions, {mesh.face_offsets, mesh.face_vertices}, {}));
+      write_geometry_section(encode_geometry(mesh.positions, {mesh.face_offsets, mesh.face_vertices}, revision2));
   ASSERT_EQ(bytes[0] >> 4, CodedGeometry::kNearRevision);
   const std::vector<std::uint8_t> golden = test::golden_file("geometry/golden_free_positions_12.bin", bytes);
   ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
@@ -171,6 +217,23 @@ TEST(GeometryGolden, FreePositionsAt12BitsEncodeByteForByte) {
   for (std::size_t v = 0; v < decoded.size(); ++v)
     for (int k = 0; k < 3; ++k)
       ASSERT_LE(std::fabs(decoded[v][k] - mesh.positions[v][k]), coded.quantization.step() / 2 + 1e-12) << v;
+}
+
+// Revision 3 with free positions (NEAR offsets in their reference's plane) is frozen too.
+TEST(GeometryGolden, FreePositionsWithTheNormalAxisAt12BitsEncodeByteForByte) {
+  const IndexedMesh mesh = tilted(sheet_with_free_points(24, 80));
+  CodedMesh coded = encode_mesh(mesh, quantized(12, true));
+  ASSERT_EQ(coded.geometry.revision, CodedGeometry::kNormalAxisRevision);
+  const std::vector<std::uint8_t> bytes = write_geometry_section(coded.geometry);
+  const std::vector<std::uint8_t> golden = test::golden_file("geometry/golden_free_positions_normal_axis_12.bin", bytes);
+  ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
+  EXPECT_EQ(bytes, golden) << "the geometry bitstream changed: add a revision or keep decoding the old one";
+  // The stored section decodes (with the mesh's connectivity and stored order) within the bound.
+  coded.geometry = read_geometry_section(golden, "g", 0);
+  const IndexedMesh decoded = decode_mesh(coded, "g");
+  ASSERT_EQ(decoded.vertex_count(), mesh.vertex_count());
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    for (int k = 0; k < 3; ++k) ASSERT_LE(std::fabs(decoded.positions[v][k] - mesh.positions[v][k]), bound(coded)) << v;
 }
 
 }  // namespace
