@@ -52,9 +52,10 @@ struct NormalSum {
     const std::int64_t w0 = std::int64_t(p3[0]) - p2[0], w1 = std::int64_t(p3[1]) - p2[1], w2 = std::int64_t(p3[2]) - p2[2];
     const Vector n = {u1 * w2 - u2 * w1, u2 * w0 - u0 * w2, u0 * w1 - u1 * w0};
     if (n[0] == 0 && n[1] == 0 && n[2] == 0) return;
-    if (!any) {
-      first = n;
+    if (!any) {  // the first agrees with itself: no product to compute
+      first = sum = n;
       any = true;
+      return;
     }
     const bool flip = opposed(n, first);  // a plane has no side: the candidates' orders differ
     for (int k = 0; k < 3; ++k) sum[k] += flip ? -n[k] : n[k];
