@@ -24,15 +24,16 @@ SymbolModel& CorrectorCoder::Models::high_model(unsigned bit_width) {
 }
 
 CorrectorCoder::CorrectorCoder() : models_(kRuleCount * 3 * kContexts * kSpreads) {
-  for (int count = 2; count <= kMaxCandidates; ++count) selections_.emplace_back((1u << count) - 1);
+  for (int rule = 0; rule < 2; ++rule)
+    for (int count = 2; count <= kMaxCandidates; ++count) selections_.emplace_back((1u << count) - 1);
 }
 
-void CorrectorCoder::encode_selection(RangeEncoder& encoder, int candidates, unsigned mask) {
-  selections_[candidates - 2].encode(encoder, mask - 1);
+void CorrectorCoder::encode_selection(RangeEncoder& encoder, Rule rule, int candidates, unsigned mask) {
+  selection_model(rule, candidates).encode(encoder, mask - 1);
 }
 
-unsigned CorrectorCoder::decode_selection(RangeDecoder& decoder, int candidates) {
-  return selections_[candidates - 2].decode(decoder) + 1;
+unsigned CorrectorCoder::decode_selection(RangeDecoder& decoder, Rule rule, int candidates) {
+  return selection_model(rule, candidates).decode(decoder) + 1;
 }
 
 int CorrectorCoder::context(Rule rule, int axis, const std::array<std::int64_t, 3>& d) const {

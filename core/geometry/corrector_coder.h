@@ -42,9 +42,16 @@ class CorrectorCoder {
     return rule == Rule::across && candidates >= 2 &&
            std::max({spreads[0], spreads[1], spreads[2]}) == kSpreads - 1;
   }
+  // Revision 3: also WITHIN with two or more polygonal parallelograms that differ by at
+  // least 4 grid steps on some axis (`range`: the largest max - min over the axes).
+  static constexpr std::uint64_t kWithinSelectionGate = 4;
+  static bool selectable_within(Rule rule, int candidates, std::uint64_t range) {
+    return rule == Rule::within && candidates >= 2 && range >= kWithinSelectionGate;
+  }
   // The chosen subset as a mask (bit c: candidate c; not 0), one symbol per candidate count.
-  void encode_selection(RangeEncoder& encoder, int candidates, unsigned mask);
-  unsigned decode_selection(RangeDecoder& decoder, int candidates);
+  // WITHIN's selections (revision 3) have their own models.
+  void encode_selection(RangeEncoder& encoder, Rule rule, int candidates, unsigned mask);
+  unsigned decode_selection(RangeDecoder& decoder, Rule rule, int candidates);
 
   // One vertex's correctors, x y z; |d| < 2^32.
   void encode(RangeEncoder& encoder, Rule rule, const Spreads& spreads, const std::array<std::int64_t, 3>& d);
@@ -80,7 +87,10 @@ class CorrectorCoder {
   void encode_one(RangeEncoder& encoder, Models& m, std::int64_t d);
   std::int64_t decode_one(RangeDecoder& decoder, Models& m);
   std::vector<std::unique_ptr<Models>> models_;
-  std::vector<SymbolModel> selections_;  // per candidate count 2 .. kMaxCandidates
+  std::vector<SymbolModel> selections_;  // per candidate count 2 .. kMaxCandidates: ACROSS, then WITHIN
+  SymbolModel& selection_model(Rule rule, int candidates) {
+    return selections_[(rule == Rule::within ? kMaxCandidates - 1 : 0) + candidates - 2];
+  }
   Average averages_[kRuleCount];
 };
 

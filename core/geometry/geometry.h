@@ -60,7 +60,9 @@
 // the subset to average, the one whose correctors have the fewest bits in all (sum of their
 // magnitudes' bit widths; ties: more candidates, then the larger mask), and codes it before
 // the correctors as mask - 1 (bit c: candidate c) in an adaptive model per candidate count.
-// Quantized predictions are integers clamped into the grid; the corrector (actual -
+// Revision 3 selects for WITHIN too: a vertex with two or more polygonal parallelograms whose
+// own predictions differ by 4 grid steps or more on some axis (max - min of the candidates),
+// its masks in models of their own. Quantized predictions are integers clamped into the grid; the corrector (actual -
 // prediction) is wrapped into the axis' range [-(Q_k + 1) / 2, ...] modulo Q_k + 1.
 //
 // CORRECTORS (coded with core/coding's adaptive range coder), x then y then z per position:
@@ -77,7 +79,7 @@
 // w (adaptive: the high bits), up to three bits below its leading one (adaptive, per w), the
 // remaining low bits raw, and the sign (adaptive).
 //
-// NORMAL AXIS (revision 3, quantized). For a WITHIN or ACROSS position, S = the sum over its
+// NORMAL AXIS (revision 3, quantized, with WITHIN selection above). For a WITHIN or ACROSS position, S = the sum over its
 // candidates of the triangle normals (p1 - p2) x (p3 - p2) (exact grid integers; zero ones
 // skipped, each negated where its dot product with the first non-zero one is negative). The
 // normal axis c is the largest |S_c| (ties: the lower axis); with S = 0 nothing changes. N is
@@ -159,7 +161,9 @@ struct CodedGeometry {
   // Which corrector contexts the stream uses (SECTION BYTES above); encoders write the latest.
   static constexpr std::uint8_t kLatestRevision = 3;
   static constexpr std::uint8_t kNearRevision = 2;  // NEAR for free positions (quantized only)
-  static constexpr std::uint8_t kNormalAxisRevision = 3;  // the normal axis (quantized only)
+  // The normal axis and WITHIN selection (quantized only, NEAR included).
+  static constexpr std::uint8_t kNormalAxisRevision = 3;
+  bool normal_axis() const { return mode == Mode::quantized && revision >= kNormalAxisRevision; }
   Mode mode = Mode::quantized;
   std::uint8_t revision = kLatestRevision;  // modes 1 and 2
   Quantization quantization;          // quantized only

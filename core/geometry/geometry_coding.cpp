@@ -53,7 +53,14 @@ struct GridCandidates {
   std::array<std::array<std::int64_t, geometry::kMaxCandidates>, 3> value{};
   int count = 0;
   CorrectorCoder::Spreads spreads{};
+  std::uint64_t range = 0;  // the largest max - min of the candidates over the axes
 };
+
+// Whether the encoder chooses the candidates (revision 3: WITHIN too).
+bool selectable(const GridCandidates& g, Rule rule, bool revision3) {
+  return CorrectorCoder::selectable(rule, g.count, g.spreads) ||
+         (revision3 && CorrectorCoder::selectable_within(rule, g.count, g.range));
+}
 
 GridCandidates grid_candidates(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& q) {
   GridCandidates g;
@@ -76,7 +83,9 @@ GridCandidates grid_candidates(const PlannedVertex& p, const std::vector<std::ar
   const int spread_candidates = p.rule == Rule::across ? p.count : 1;
   for (int k = 0; k < 3; ++k) {
     const auto [low, high] = std::minmax_element(g.value[k].begin(), g.value[k].begin() + p.count);
-    g.spreads[k] = CorrectorCoder::spread_of(static_cast<std::uint64_t>(*high - *low), spread_candidates);
+    const std::uint64_t range = static_cast<std::uint64_t>(*high - *low);
+    g.spreads[k] = CorrectorCoder::spread_of(range, spread_candidates);
+    g.range = std::max(g.range, range);
   }
   return g;
 }
@@ -137,7 +146,7 @@ unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32
 }
 
 // The quantized correctors along the plan; `nearest` (per position its nearest referenced
-// one) when some positions are in no face, `planes` with it for revision 3 (`normal_axes`).
+// one) when some positions are in no face, `planes` with it for the normal axis.
 // A NEAR offset's normal axis comes from the faces around its reference.
 geometry::NormalAxis near_axis(const geometry::NormalAxisChooser& chooser, const geometry::ReferencePlanes& planes,
                                std::uint32_t reference, const std::vector<std::array<std::uint32_t, 3>>& q) {
@@ -188,9 +197,9 @@ std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& pla
       continue;
     }
     unsigned mask = all_candidates(g);
-    if (CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
+    if (selectable(g, p.rule, normal_axes)) {
       mask = choose_candidates(g, q[p.vertex], top);
-      correctors.encode_selection(encoder, g.count, mask);
+      correctors.encode_selection(encoder, p.rule, g.count, mask);
       ++counts.selections;
       counts.subsets += mask != all_candidates(g);
     }
@@ -374,9 +383,15 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     coded.stream = encode_quantized(plan, q, top, near, nullptr, false, counts);
     coded.revision = has_free ? CodedGeometry::kNearRevision : 1;
     if (options.normal_axis) {
-      QuantizedCounts with_axes;
+      // Revision 3 (the normal axis, WITHIN selection) where smaller: the normal axis loses on
+      // a few smooth scans (lato270 +2.5 % at 12 bits) that its running per-class switch does
+      // not catch, so the encoder codes both and the revision says which it kept (WITHIN
+      // selection alone, tried as a revision of its own, was never the smallest on the shared
+      // meshes). Otherwise revision 1 where NEAR cannot occur: the same bytes, readable by
+      // older decoders.
       const std::optional<geometry::ReferencePlanes> planes =
           has_free ? std::optional<geometry::ReferencePlanes>(std::in_place, n, faces) : std::nullopt;
+      QuantizedCounts with_axes;
       std::vector<std::uint8_t> stream = encode_quantized(plan, q, top, near, planes ? &*planes : nullptr, true, with_axes);
       if (stream.size() < coded.stream.size()) {
         coded.revision = CodedGeometry::kNormalAxisRevision;
@@ -453,7 +468,7 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
     // Revision 2: which positions are decoded, for NEAR's references.
     const bool near_coding = coded.revision >= CodedGeometry::kNearRevision;
-    const bool normal_axes = coded.revision >= CodedGeometry::kNormalAxisRevision;
+    const bool normal_axes = coded.normal_axis();
     geometry::NormalAxisChooser normal_chooser;
     std::optional<geometry::ReferencePlanes> planes;  // made at the first NEAR of revision 3
     std::vector<std::uint8_t> decoded(near_coding ? vertex_count : 0, 0);
@@ -478,8 +493,8 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         decoded[p.vertex] = 1;
       }
       unsigned mask = all_candidates(g);
-      if (coded.revision > 0 && CorrectorCoder::selectable(p.rule, g.count, g.spreads)) {
-        mask = correctors.decode_selection(decoder, g.count);
+      if (coded.revision > 0 && selectable(g, p.rule, normal_axes)) {
+        mask = correctors.decode_selection(decoder, p.rule, g.count);
         ++selections;
         subsets += mask != all_candidates(g);
       }

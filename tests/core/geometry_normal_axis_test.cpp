@@ -53,8 +53,8 @@ void expect_within_half_a_step(const IndexedMesh& mesh, const CodedGeometry& cod
 // CAD-like planar patches: two quad grids jittered within their planes, then tilted two ways.
 // The within prediction's error lies in the quad's plane, so the normal axis' corrector is
 // predicted to almost nothing.
-IndexedMesh tilted_patch(int cells, double yaw, double pitch, std::uint32_t seed) {
-  IndexedMesh mesh = coding_fixtures::grid(cells, cells);
+IndexedMesh tilted_patch(int cells, double yaw, double pitch, std::uint32_t seed, bool polygons = false) {
+  IndexedMesh mesh = polygons ? coding_fixtures::mixed_polygons(cells, cells) : coding_fixtures::grid(cells, cells);
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> jitter(-0.3, 0.3);
   for (auto& p : mesh.positions) {
@@ -143,6 +143,35 @@ TEST(GeometryNormalAxis, CodedCorrectorsInvertExactly) {
   EXPECT_EQ(axis.to_coded({8, -6, 1}), (std::array<std::int64_t, 3>{8, -6, 0}));  // -(8 - 12) / 4 = 1
 }
 
+// Revision 3 also lets the encoder choose among a WITHIN position's polygonal parallelograms
+// when they disagree by 4 grid steps or more (as ACROSS does from revision 1): triangles,
+// quads and hexagons jittered in a tilted plane.
+TEST(GeometryNormalAxis, DisagreeingWithinPredictionsAreSelected) {
+  const IndexedMesh polygons = tilted_patch(30, 0.4, 0.9, 3, true);
+  for (const unsigned bits : {12u, 16u}) {
+    SCOPED_TRACE(bits);
+    ConnectivityOptions options;
+    options.geometry.bits = bits;
+    options.keep_order = true;
+    ConnectivityStats with_stats, without_stats;
+    const CodedMesh with = encode_mesh(polygons, options, nullptr, &with_stats);
+    options.geometry.normal_axis = false;
+    const CodedMesh without = encode_mesh(polygons, options, nullptr, &without_stats);
+    ASSERT_EQ(with.geometry.revision, CodedGeometry::kNormalAxisRevision);
+    ASSERT_EQ(without.geometry.revision, 1);
+    // Revision 1 selects for ACROSS only. Measured at 12 / 16 bits: 215 / 216 selections against
+    // 21 / 22 (853 WITHIN positions), 2714 / 3811 bytes against 3312 / 4921.
+    EXPECT_GT(with_stats.geometry.selections, without_stats.geometry.selections + with_stats.geometry.within / 10);
+    EXPECT_GT(with_stats.geometry.subsets, without_stats.geometry.subsets);
+    EXPECT_LT(with.geometry.stream.size(), without.geometry.stream.size());
+    const IndexedMesh decoded = decode_mesh(read_coded_mesh(write_coded_mesh(with), "w.pscm"), "w.pscm");
+    ASSERT_EQ(decoded.vertex_count(), polygons.vertex_count());
+    const double bound = with.geometry.quantization.step() / 2 * (1 + 1e-9) + 1e-12;
+    for (std::size_t v = 0; v < polygons.vertex_count(); ++v)
+      for (int k = 0; k < 3; ++k) ASSERT_LE(std::fabs(decoded.positions[v][k] - polygons.positions[v][k]), bound) << v;
+  }
+}
+
 // The revision-3 section of the planar patches at 12 bits is frozen.
 TEST(GeometryNormalAxis, GoldenPlanarPatchesAt12Bits) {
   const IndexedMesh patches = planar_patches();
@@ -153,6 +182,19 @@ TEST(GeometryNormalAxis, GoldenPlanarPatchesAt12Bits) {
   ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
   EXPECT_EQ(bytes, golden) << "the geometry bitstream changed: add a revision or keep decoding the old one";
   expect_within_half_a_step(patches, read_geometry_section(golden, "golden", 0));
+}
+
+// Tilted mixed polygons at 16 bits in the degree coder's order, WITHIN selection included,
+// are frozen too.
+TEST(GeometryNormalAxis, GoldenTiltedPolygonsAt16Bits) {
+  ConnectivityOptions options;
+  options.geometry.bits = 16;
+  const CodedMesh coded = encode_mesh(tilted_patch(16, 0.4, 0.9, 3, true), options);
+  ASSERT_EQ(coded.geometry.revision, CodedGeometry::kNormalAxisRevision);
+  const std::vector<std::uint8_t> bytes = write_geometry_section(coded.geometry);
+  const std::vector<std::uint8_t> golden = test::golden_file("geometry/golden_normal_axis_polygons_16.bin", bytes);
+  ASSERT_FALSE(golden.empty()) << "missing golden file (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
+  EXPECT_EQ(bytes, golden) << "the geometry bitstream changed: add a revision or keep decoding the old one";
 }
 
 }  // namespace
