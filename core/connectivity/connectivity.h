@@ -132,6 +132,10 @@ struct ConnectivityStats {
 CodedMesh encode_mesh(const IndexedMesh& mesh, const ConnectivityOptions& options = {}, TraceObserver* trace = nullptr,
                       ConnectivityStats* stats = nullptr);
 
+// The most corners a coded mesh may declare per byte of its coded sections (decode_mesh refuses
+// more before decoding: a bound on the work and memory a small file can ask for).
+inline constexpr std::uint64_t kMaxCornersPerByte = 16384;
+
 // Decodes; `source` names the input in errors. Hostile input ends in ps::Error (naming the byte
 // offset in the connectivity stream where decoding failed; in the geometry stream, the offset
 // in the container write_coded_mesh makes), never a crash or a hang. The

@@ -232,6 +232,15 @@ IndexedMesh decode_mesh(const CodedMesh& coded, const std::string& source, Trace
   require_geometry_can_hold(coded.geometry, coded.vertex_count, source, geometry_offset);
   if (coded.vertex_count >= kNone || coded.face_count >= kNone || coded.corner_count >= kNone)
     fail("counts beyond 32 bits");
+  // Adaptive models make a run of likely symbols nearly free, so a few hundred bytes can decode
+  // to tens of millions of corners (fuzz_pscm: a 284-byte file took 31 s and 2.4 GB before
+  // its error). No honest file comes near the bound: a 1M-quad grid, as regular as meshes get,
+  // has 1,267 corners per byte; 100,000 copies of one triangle 5.
+  const std::uint64_t coded_bytes = coded.connectivity.size() + coded.geometry.stream.size() + coded.attributes.size();
+  if (coded.corner_count > kMaxCornersPerByte * (coded_bytes + 1) || coded.face_count > coded.corner_count)
+    fail("the header declares " + std::to_string(coded.face_count) + " faces with " +
+         std::to_string(coded.corner_count) + " corners, more than " + std::to_string(coded_bytes) +
+         " coded bytes can hold (at most " + std::to_string(kMaxCornersPerByte) + " corners per byte, a face at least one)");
 
   RangeDecoder decoder(coded.connectivity);
   const StreamPlace place{source, 0};

@@ -75,6 +75,10 @@ GridCandidates grid_candidates(const PlannedVertex& p, const std::vector<std::ar
     if (!parallelogram) continue;
     const std::array<std::uint32_t, 3>& second = q[candidate.p2];
     const std::array<std::uint32_t, 3>& third = q[candidate.p3];
+    if (candidate.coefficient == 0) {  // ACROSS and quads: the plain parallelogram (the same value)
+      for (int k = 0; k < 3; ++k) g.value[k][c] = std::int64_t(first[k]) - second[k] + third[k];
+      continue;
+    }
     for (int k = 0; k < 3; ++k) {
       const std::int64_t p1 = first[k], p2 = second[k], p3 = third[k];
       g.value[k][c] = p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;

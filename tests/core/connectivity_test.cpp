@@ -409,6 +409,15 @@ std::string decoding_error(const std::string& path) {
   return error_of([&] { decode_mesh(read_coded_mesh(read_bytes(path), path), path); });
 }
 
+// The same with the header's corner count lowered to what its coded bytes may declare
+// (kMaxCornersPerByte), so that the damage inside the stream is what stops the decoder.
+std::string decoding_error_within_the_corner_bound(const std::string& path) {
+  CodedMesh coded = read_coded_mesh(read_bytes(path), path);
+  const std::uint64_t bytes = coded.connectivity.size() + coded.geometry.stream.size() + coded.attributes.size();
+  coded.corner_count = std::min<std::uint64_t>(coded.corner_count, kMaxCornersPerByte * (bytes + 1));
+  return error_of([&] { decode_mesh(coded, path); });
+}
+
 // Revision 0 files (golden_<coder>.pscm, written before the connectivity revision existed),
 // revision 1 and revision 2 files (golden_r1_<coder>.pscm, golden_r2_...): all decode, and
 // every revision still encodes byte for byte.
@@ -474,8 +483,10 @@ TEST(ConnectivityGolden, Revision0GeometryStillDecodes) {
 // after decoding (and storing) 66 million invented corners (8 s and 264 MB for 427 bytes).
 TEST(ConnectivityHostile, HugeSetAsideDegreeStopsAtTheOverrun) {
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/damaged_v2_set_aside_degree.pscm";
-  EXPECT_EQ(decoding_error(path), path + ": byte 74: set-aside faces: the arithmetic-coded stream of 74 bytes "
-                                         "ended 2 bytes too early (truncated or damaged input)");
+  // Its header already declares more corners than its 386 bytes may (since December 24).
+  EXPECT_EQ(decoding_error(path), path + ": the header declares 94 faces with 1526727032 corners, more than 386 coded "
+                                         "bytes can hold (at most 16384 corners per byte, a face at least one)");
+  EXPECT_EQ(decoding_error_within_the_corner_bound(path), path + ": byte 74: more corners than the mesh declares");
 }
 
 // Found by fuzz_pscm: 1373 bytes (CRCs valid) whose header declares 218 million corners and
@@ -484,7 +495,32 @@ TEST(ConnectivityHostile, HugeSetAsideDegreeStopsAtTheOverrun) {
 // caught inside the face.
 TEST(ConnectivityHostile, AHugeFaceStopsAtTheOverrun) {
   const std::string path = std::string(POLYSTREAM_TEST_DATA) + "/connectivity/damaged_degree_huge_face.pscm";
-  EXPECT_EQ(decoding_error(path), path + ": byte 10: degree coder: the stream ends inside a face");
+  EXPECT_EQ(decoding_error(path), path + ": the header declares 4 faces with 218103828 corners, more than 1308 coded "
+                                         "bytes can hold (at most 16384 corners per byte, a face at least one)");
+  EXPECT_EQ(decoding_error_within_the_corner_bound(path), path + ": byte 10: degree coder: the stream ends inside a face");
+}
+
+// Found by fuzz_pscm (any CRC accepted): 284 bytes whose header declares tens of millions of
+// corners and whose degree-coded symbols, nearly free once the models have adapted, added 33M
+// vertices (31 s and 2.4 GB under ASan) before the error. A header may declare at most
+// kMaxCornersPerByte corners per coded byte; honest files are far below it.
+TEST(ConnectivityHostile, MoreCornersThanTheBytesCanHoldAreRefusedBeforeDecoding) {
+  // An honest extreme decodes: a regular quad grid (160,000 quads), as regular as meshes get.
+  const IndexedMesh grid = coding_fixtures::grid(400, 400);
+  const CodedMesh coded = encode_mesh(grid);
+  const std::uint64_t bytes = coded.connectivity.size() + coded.geometry.stream.size() + coded.attributes.size();
+  EXPECT_LT(coded.corner_count * 16, kMaxCornersPerByte * bytes);  // more than 16 times below the bound
+  EXPECT_EQ(decode_mesh(coded).face_count(), grid.face_count());
+  // The same header declaring one corner more than its bytes may.
+  CodedMesh bomb = coded;
+  bomb.corner_count = kMaxCornersPerByte * (bytes + 1) + 1;
+  EXPECT_EQ(error_of([&] { decode_mesh(bomb, "bomb.pscm"); }),
+            "bomb.pscm: the header declares " + std::to_string(bomb.face_count) + " faces with " +
+                std::to_string(bomb.corner_count) + " corners, more than " + std::to_string(bytes) +
+                " coded bytes can hold (at most 16384 corners per byte, a face at least one)");
+  bomb = coded;
+  bomb.face_count = static_cast<std::uint32_t>(coded.corner_count + 1);
+  EXPECT_NE(error_of([&] { decode_mesh(bomb, "bomb.pscm"); }).find("a face at least one"), std::string::npos);
 }
 
 TEST(ConnectivityGolden, Version2FilesStillDecode) {
