@@ -149,8 +149,6 @@ unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32
   return best;
 }
 
-// The quantized correctors along the plan; `nearest` (per position its nearest referenced
-// one) when some positions are in no face, `planes` with it for the normal axis.
 // A NEAR offset's normal axis comes from the faces around its reference.
 geometry::NormalAxis near_axis(const geometry::NormalAxisChooser& chooser, const geometry::ReferencePlanes& planes,
                                std::uint32_t reference, const std::vector<std::array<std::uint32_t, 3>>& q) {
@@ -162,6 +160,10 @@ geometry::NormalAxis near_axis(const geometry::NormalAxisChooser& chooser, const
 struct QuantizedCounts {
   std::uint64_t near = 0, selections = 0, subsets = 0;
 };
+
+// The quantized correctors along the plan; `nearest` (per position its nearest referenced
+// one) when some positions are in no face, with `planes` for revision 3 (`normal_axes`: the
+// normal axis and WITHIN selection).
 std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& plan,
                                            const std::vector<std::array<std::uint32_t, 3>>& q,
                                            const std::array<std::uint32_t, 3>& top,
@@ -379,10 +381,6 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     const bool has_free = std::find(referenced.begin(), referenced.end(), 0) != referenced.end();
     const std::vector<std::uint32_t> nearest = has_free ? geometry::nearest_referenced(q, referenced)
                                                         : std::vector<std::uint32_t>{};
-    // The normal axis (revision 3) is kept where it makes the stream smaller: it loses on a
-    // few smooth scans (lato270 +2.5 % at 12 bits) that the running per-class comparison does
-    // not catch, so the encoder codes both and the revision says which it kept. Without it,
-    // revision 1 where NEAR cannot occur: the same bytes, readable by older decoders.
     const std::vector<std::uint32_t>* near = has_free ? &nearest : nullptr;
     coded.stream = encode_quantized(plan, q, top, near, nullptr, false, counts);
     coded.revision = has_free ? CodedGeometry::kNearRevision : 1;

@@ -119,10 +119,9 @@ class Decoder {
     // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
     // bounds what a hostile block can make the decoder allocate.
     if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
-    const auto cls = rule == Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
-    geometry::NormalAxis axis = models_.axis_for(plane, cls);
+    geometry::NormalAxis axis = models_.axis_for(plane, rule);
     const std::array<std::int64_t, 3> d = axis.from_coded(models_.correctors.decode(*decoder_, rule, Models::kOnePrediction));
-    models_.normal_axes.learn(cls, axis, d);
+    models_.learn_axis(rule, axis, d);
     Grid g;
     if (!positions_.apply(prediction, d, g)) damaged("a position off the grid");
     positions_.learn(g);

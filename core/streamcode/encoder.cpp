@@ -222,10 +222,9 @@ class Encoder final : public StreamEncoder {
     const double before = encoder_.bits_spent();
     const Grid g = positions_.represent(position);
     const Corrector d = positions_.corrector(g, prediction);
-    const auto cls = rule == Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
-    geometry::NormalAxis axis = models_.axis_for(plane, cls);
+    geometry::NormalAxis axis = models_.axis_for(plane, rule);
     models_.correctors.encode(encoder_, rule, Models::kOnePrediction, axis.to_coded(d));
-    models_.normal_axes.learn(cls, axis, d);
+    models_.learn_axis(rule, axis, d);
     charge(rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
            : rule == Rule::across ? &StreamCodeBits::across : &StreamCodeBits::within);
     positions_.learn(g);

@@ -72,9 +72,16 @@ struct Models {
   // class WITHIN).
   bool normal_axis = true;
   geometry::NormalAxisChooser normal_axes;
-  // The normal axis of a position predicted in `plane` (nullptr: none), and learning from it.
-  geometry::NormalAxis axis_for(const geometry::PlaneTriangle* plane, geometry::NormalAxisChooser::Class c) const {
-    return normal_axis && plane ? normal_axes.axis_for(plane, 1, c) : geometry::NormalAxis{};
+  // The normal axis of a position predicted by `rule` in `plane` (nullptr: none), and
+  // learning from its correctors d once coded.
+  static geometry::NormalAxisChooser::Class axis_class(geometry::Rule rule) {
+    return rule == geometry::Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
+  }
+  geometry::NormalAxis axis_for(const geometry::PlaneTriangle* plane, geometry::Rule rule) const {
+    return normal_axis && plane ? normal_axes.axis_for(plane, 1, axis_class(rule)) : geometry::NormalAxis{};
+  }
+  void learn_axis(geometry::Rule rule, const geometry::NormalAxis& axis, const std::array<std::int64_t, 3>& d) {
+    normal_axes.learn(axis_class(rule), axis, d);
   }
 
   Op previous_op = kStart, op_before = kStart;
