@@ -72,36 +72,14 @@ unsigned ReferenceCoder::estimate(std::uint32_t reference) const {
   return 1 + static_cast<unsigned>(std::bit_width(zigzag(std::int64_t(reference) - previous_)));
 }
 
-ReferencePlanes::ReferencePlanes(std::uint32_t vertex_count, GeometryFaces faces) : start_(std::size_t(vertex_count) + 1, 0) {
-  const std::size_t face_count = faces.offsets.empty() ? 0 : faces.offsets.size() - 1;
-  std::vector<std::uint32_t> kept(vertex_count, 0);
-  const auto each_kept_corner = [&](const auto& visit) {
-    std::fill(kept.begin(), kept.end(), 0u);
-    for (std::size_t f = 0; f < face_count; ++f) {
-      const std::uint32_t begin = faces.offsets[f], end = faces.offsets[f + 1];
-      if (end - begin < 3) continue;
-      for (std::uint32_t c = begin; c < end; ++c) {
-        const std::uint32_t v = faces.vertices[c];
-        if (kept[v] == kMaxFaces) continue;
-        ++kept[v];
-        visit(v, faces.vertices[c == begin ? end - 1 : c - 1], faces.vertices[c + 1 == end ? begin : c + 1]);
-      }
-    }
-  };
-  each_kept_corner([&](std::uint32_t v, std::uint32_t, std::uint32_t) { ++start_[v + 1]; });
-  for (std::uint32_t v = 0; v < vertex_count; ++v) start_[v + 1] += start_[v];
-  neighbours_.resize(start_[vertex_count]);
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  each_kept_corner([&](std::uint32_t v, std::uint32_t previous, std::uint32_t next) {
-    neighbours_[fill[v]++] = {previous, next};
-  });
-}
-
-int ReferencePlanes::triangles(std::uint32_t r, std::span<const std::array<std::uint32_t, 3>> q,
-                               PlaneTriangle (&out)[kMaxFaces]) const {
+int triangles_around(const CornerIndex& index, std::uint32_t r, std::span<const std::array<std::uint32_t, 3>> q,
+                     PlaneTriangle (&out)[kMaxPlaneFaces]) {
   const auto point = [&](std::uint32_t v) { return std::array<std::int64_t, 3>{q[v][0], q[v][1], q[v][2]}; };
   int count = 0;
-  for (std::uint32_t e = start_[r]; e < start_[r + 1]; ++e) out[count++] = {point(neighbours_[e][0]), point(r), point(neighbours_[e][1])};
+  for (std::uint32_t e = index.start[r]; e < index.start[r + 1] && count < kMaxPlaneFaces; ++e) {
+    const CornerEntry& corner = index.entries[e];
+    if (corner.degree >= 3) out[count++] = {point(corner.prev), point(r), point(corner.next)};
+  }
   return count;
 }
 

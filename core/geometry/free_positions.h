@@ -16,6 +16,7 @@
 #include "core/coding/coding.h"
 #include "core/geometry/geometry.h"
 #include "core/geometry/normal_axis.h"
+#include "core/geometry/prediction.h"
 
 namespace ps::geometry {
 
@@ -46,22 +47,13 @@ class ReferenceCoder {
   std::int64_t previous_ = 0;
 };
 
-// The surface around each referenced position, for a NEAR offset's normal axis (revision 3):
+// The surface around a referenced position r, for a NEAR offset's normal axis (revision 3):
 // the free points of a scan lie on the surface next to their reference, so their offset is
-// nearly in its tangent plane. Per position, its first kMaxFaces corners (in face order) with
-// their cycle neighbours; built from the faces in linear time, only when some position is free.
-class ReferencePlanes {
- public:
-  static constexpr int kMaxFaces = 16;
-  ReferencePlanes(std::uint32_t vertex_count, GeometryFaces faces);
-  // The triangles (previous corner, r, next corner) of the faces around r, at most kMaxFaces;
-  // returns how many.
-  int triangles(std::uint32_t r, std::span<const std::array<std::uint32_t, 3>> q,
-                PlaneTriangle (&out)[kMaxFaces]) const;
-
- private:
-  std::vector<std::uint32_t> start_;                     // position -> first neighbour pair
-  std::vector<std::array<std::uint32_t, 2>> neighbours_;  // (previous, next) per kept corner
-};
+// nearly in its tangent plane. The triangles (previous corner, r, next corner) of r's first
+// kMaxPlaneFaces corners in faces of three or more (the planner's corner index, in face
+// order); returns how many.
+inline constexpr int kMaxPlaneFaces = 16;
+int triangles_around(const CornerIndex& index, std::uint32_t r, std::span<const std::array<std::uint32_t, 3>> q,
+                     PlaneTriangle (&out)[kMaxPlaneFaces]);
 
 }  // namespace ps::geometry

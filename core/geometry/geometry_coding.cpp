@@ -149,31 +149,52 @@ unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32
   return best;
 }
 
-// A NEAR offset's normal axis comes from the faces around its reference.
-geometry::NormalAxis near_axis(const geometry::NormalAxisChooser& chooser, const geometry::ReferencePlanes& planes,
-                               std::uint32_t reference, const std::vector<std::array<std::uint32_t, 3>>& q) {
-  geometry::PlaneTriangle triangles[geometry::ReferencePlanes::kMaxFaces];
-  const int count = planes.triangles(reference, q, triangles);
-  return chooser.axis_for(triangles, count, geometry::NormalAxisChooser::kNear);
-}
+// Revision 3's normal axes along one stream: encoder and decoder make the same calls, the
+// position's rule as coded (NEAR for a free position coded next to `reference`). Off, every
+// position keeps x y z.
+class NormalAxes {
+ public:
+  NormalAxes(bool on, const geometry::CornerIndex& corners) : on_(on), corners_(corners) {}
+  bool on() const { return on_; }
+  geometry::NormalAxis axis(const PlannedVertex& p, Rule rule, std::uint32_t reference,
+                            const std::vector<std::array<std::uint32_t, 3>>& q) const {
+    if (!on_) return {};
+    if (rule != Rule::near) return chooser_.axis_for(p, q);
+    // A NEAR offset's plane is the surface around its reference.
+    geometry::PlaneTriangle triangles[geometry::kMaxPlaneFaces];
+    const int count = geometry::triangles_around(corners_, reference, q, triangles);
+    return chooser_.axis_for(triangles, count, geometry::NormalAxisChooser::kNear);
+  }
+  // After the position's correctors d (x y z) were coded through `axis`.
+  void learn(const PlannedVertex& p, Rule rule, const geometry::NormalAxis& axis, const std::array<std::int64_t, 3>& d) {
+    if (!on_) return;
+    chooser_.learn(rule == Rule::near ? geometry::NormalAxisChooser::kNear : geometry::NormalAxisChooser::class_of(p),
+                   axis, d);
+  }
+
+ private:
+  bool on_;
+  const geometry::CornerIndex& corners_;
+  geometry::NormalAxisChooser chooser_;
+};
 
 struct QuantizedCounts {
   std::uint64_t near = 0, selections = 0, subsets = 0;
 };
 
 // The quantized correctors along the plan; `nearest` (per position its nearest referenced
-// one) when some positions are in no face, with `planes` for revision 3 (`normal_axes`: the
-// normal axis and WITHIN selection).
+// one) when some positions are in no face; `normal_axes` for revision 3 (the normal axis and
+// WITHIN selection).
 std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& plan,
                                            const std::vector<std::array<std::uint32_t, 3>>& q,
                                            const std::array<std::uint32_t, 3>& top,
-                                           const std::vector<std::uint32_t>* nearest,
-                                           const geometry::ReferencePlanes* planes, bool normal_axes,
+                                           const geometry::CornerIndex& corners,
+                                           const std::vector<std::uint32_t>* nearest, bool normal_axes,
                                            QuantizedCounts& counts) {
   RangeEncoder encoder;
   CorrectorCoder correctors;
   ReferenceCoder references;
-  geometry::NormalAxisChooser normal_chooser;
+  NormalAxes axes(normal_axes, corners);
   const auto corrector_from = [&](std::uint32_t v, const std::array<std::uint32_t, 3>& prediction) {
     std::array<std::int64_t, 3> d;
     for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[v][k], prediction[k], top[k]);
@@ -192,13 +213,11 @@ std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& pla
       const bool near = r != geometry::kNoVertex &&
                         int(references.estimate(r)) + corrector_widths(from_near) < 1 + corrector_widths(from_previous);
       references.encode(encoder, near ? r : geometry::kNoVertex);
-      if (near && normal_axes) {
-        geometry::NormalAxis axis = near_axis(normal_chooser, *planes, r, q);
-        correctors.encode(encoder, Rule::near, {}, axis.to_coded(from_near));
-        normal_chooser.learn(geometry::NormalAxisChooser::kNear, axis, from_near);
-      } else {
-        correctors.encode(encoder, near ? Rule::near : Rule::none, {}, near ? from_near : from_previous);
-      }
+      const Rule rule = near ? Rule::near : Rule::none;
+      const std::array<std::int64_t, 3>& d = near ? from_near : from_previous;
+      geometry::NormalAxis axis = axes.axis(p, rule, r, q);
+      correctors.encode(encoder, rule, {}, axis.to_coded(d));
+      axes.learn(p, rule, axis, d);
       counts.near += near;
       continue;
     }
@@ -211,9 +230,9 @@ std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& pla
     }
     std::array<std::int64_t, 3> d;
     for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[p.vertex][k], grid_prediction(g, k, mask, top[k]), top[k]);
-    geometry::NormalAxis axis = normal_axes ? normal_chooser.axis_for(p, q) : geometry::NormalAxis{};
+    geometry::NormalAxis axis = axes.axis(p, p.rule, geometry::kNoVertex, q);
     correctors.encode(encoder, p.rule, permuted(g.spreads, axis), axis.to_coded(d));
-    if (normal_axes) normal_chooser.learn(geometry::NormalAxisChooser::class_of(p), axis, d);
+    axes.learn(p, p.rule, axis, d);
   }
   return encoder.finish();
 }
@@ -350,7 +369,8 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     }
     return coded;
   }
-  const std::vector<PlannedVertex> plan = geometry::plan_prediction(n, faces);
+  const geometry::CornerIndex corners = geometry::index_corners(n, faces);
+  const std::vector<PlannedVertex> plan = geometry::plan_prediction(corners, faces);
   QuantizedCounts counts;
   if (options.lossless) {
     RangeEncoder encoder;
@@ -382,7 +402,7 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
     const std::vector<std::uint32_t> nearest = has_free ? geometry::nearest_referenced(q, referenced)
                                                         : std::vector<std::uint32_t>{};
     const std::vector<std::uint32_t>* near = has_free ? &nearest : nullptr;
-    coded.stream = encode_quantized(plan, q, top, near, nullptr, false, counts);
+    coded.stream = encode_quantized(plan, q, top, corners, near, false, counts);
     coded.revision = has_free ? CodedGeometry::kNearRevision : 1;
     if (options.normal_axis) {
       // Revision 3 (the normal axis, WITHIN selection) where smaller: the normal axis loses on
@@ -391,10 +411,8 @@ CodedGeometry encode_geometry(std::span<const std::array<double, 3>> positions, 
       // selection alone, tried as a revision of its own, was never the smallest on the shared
       // meshes). Otherwise revision 1 where NEAR cannot occur: the same bytes, readable by
       // older decoders.
-      const std::optional<geometry::ReferencePlanes> planes =
-          has_free ? std::optional<geometry::ReferencePlanes>(std::in_place, n, faces) : std::nullopt;
       QuantizedCounts with_axes;
-      std::vector<std::uint8_t> stream = encode_quantized(plan, q, top, near, planes ? &*planes : nullptr, true, with_axes);
+      std::vector<std::uint8_t> stream = encode_quantized(plan, q, top, corners, near, true, with_axes);
       if (stream.size() < coded.stream.size()) {
         coded.revision = CodedGeometry::kNormalAxisRevision;
         coded.stream = std::move(stream);
@@ -470,12 +488,11 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     std::vector<std::array<std::uint32_t, 3>> q(vertex_count);
     // Revision 2: which positions are decoded, for NEAR's references.
     const bool near_coding = coded.revision >= CodedGeometry::kNearRevision;
-    const bool normal_axes = coded.normal_axis();
-    geometry::NormalAxisChooser normal_chooser;
-    std::optional<geometry::ReferencePlanes> planes;  // made at the first NEAR of revision 3
+    const geometry::CornerIndex corners = geometry::index_corners(vertex_count, faces);
+    NormalAxes axes(coded.normal_axis(), corners);
     std::vector<std::uint8_t> decoded(near_coding ? vertex_count : 0, 0);
     ReferenceCoder references;
-    geometry::plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) {
+    geometry::plan_prediction(corners, faces, [&](const PlannedVertex& p) {
       GridCandidates g = grid_candidates(p, q);
       if (coded.revision == 0) g.spreads = {};
       Rule rule = p.rule;
@@ -495,22 +512,14 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
         decoded[p.vertex] = 1;
       }
       unsigned mask = all_candidates(g);
-      if (coded.revision > 0 && selectable(g, p.rule, normal_axes)) {
+      if (coded.revision > 0 && selectable(g, p.rule, axes.on())) {
         mask = correctors.decode_selection(decoder, p.rule, g.count);
         ++selections;
         subsets += mask != all_candidates(g);
       }
-      geometry::NormalAxis axis;
-      if (normal_axes && rule == Rule::near) {
-        if (!planes) planes.emplace(vertex_count, faces);
-        axis = near_axis(normal_chooser, *planes, reference, q);
-      } else if (normal_axes) {
-        axis = normal_chooser.axis_for(p, q);
-      }
+      geometry::NormalAxis axis = axes.axis(p, rule, reference, q);
       const std::array<std::int64_t, 3> d = axis.from_coded(correctors.decode(decoder, rule, permuted(g.spreads, axis)));
-      if (normal_axes)
-        normal_chooser.learn(rule == Rule::near ? geometry::NormalAxisChooser::kNear : geometry::NormalAxisChooser::class_of(p),
-                             axis, d);
+      axes.learn(p, rule, axis, d);
       for (int k = 0; k < 3; ++k) {
         const std::int64_t range = std::int64_t(top[k]) + 1;
         std::int64_t value = grid_prediction(g, k, mask, top[k]) + d[k];

@@ -42,7 +42,7 @@ std::int32_t width_of(std::int64_t d) {
 
 // The running sum of a position's triangle normals, each turned to agree with the first
 // non-zero one. |p| <= 2^24: differences below 2^25, each normal's components below 2^51, the
-// sum of sixteen (ReferencePlanes::kMaxFaces) below 2^55.
+// sum of sixteen (kMaxPlaneFaces, free_positions.h) below 2^55.
 struct NormalSum {
   Vector sum{}, first{};
   bool any = false;
@@ -118,16 +118,14 @@ NormalAxisChooser::Class NormalAxisChooser::class_of(const PlannedVertex& p) {
 NormalAxis NormalAxisChooser::axis_for(const PlaneTriangle* triangles, int count, Class cls) const {
   NormalSum normals;
   for (int t = 0; t < count; ++t) normals.add(triangles[t].p1, triangles[t].p2, triangles[t].p3);
-  const Widths& widths = widths_[cls];
-  return axis_of(normals, widths.predicted16 < widths.plain16);
+  return axis_of(normals, predicts(cls));
 }
 
 NormalAxis NormalAxisChooser::axis_for(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& grid) const {
   if (p.rule != Rule::within && p.rule != Rule::across) return {};
   NormalSum normals;
   for (int c = 0; c < p.count; ++c) normals.add(grid[p.candidates[c].p1], grid[p.candidates[c].p2], grid[p.candidates[c].p3]);
-  const Widths& widths = widths_[class_of(p)];
-  return axis_of(normals, widths.predicted16 < widths.plain16);
+  return axis_of(normals, predicts(class_of(p)));
 }
 
 void NormalAxisChooser::learn(Class cls, const NormalAxis& axis, const std::array<std::int64_t, 3>& d) {

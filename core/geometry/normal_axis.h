@@ -66,6 +66,8 @@ class NormalAxisChooser {
     std::int32_t plain16 = 0, predicted16 = 0;  // running average bit widths, in 1/16 bits
   };
   Widths widths_[kClasses];
+  // Whether the prediction has paid in this class so far.
+  bool predicts(Class c) const { return widths_[c].predicted16 < widths_[c].plain16; }
 };
 
 }  // namespace ps::geometry

@@ -19,46 +19,6 @@ constexpr std::int32_t kCoefficients[] = {
 constexpr std::uint32_t kTableEnd = 4 + sizeof kCoefficients / sizeof kCoefficients[0];
 static_assert(kTableEnd == 65);
 
-// Per vertex, the corners that reference it in face order, each with what the rules look at
-// first: its face, degree and the two neighbours in the cycle. Keeping these beside the corner
-// makes the across search (the planner's innermost loop) read one array sequentially instead
-// of jumping into the face offsets and cycles for every corner it looks at.
-struct CornerEntry {
-  std::uint32_t face = 0;
-  std::uint32_t corner = 0;  // index into faces.vertices
-  std::uint32_t degree = 0;  // of the face
-  std::uint32_t prev = kNoVertex, next = kNoVertex;  // the cycle's neighbours of this corner
-};
-struct CornerIndex {
-  std::vector<std::uint32_t> start;  // vertex -> first entry
-  std::vector<CornerEntry> entries;
-};
-
-CornerIndex index_corners(std::uint32_t vertex_count, GeometryFaces faces) {
-  CornerIndex index;
-  index.start.assign(std::size_t(vertex_count) + 1, 0);
-  for (const std::uint32_t v : faces.vertices) ++index.start[v + 1];
-  for (std::uint32_t v = 0; v < vertex_count; ++v) index.start[v + 1] += index.start[v];
-  index.entries.resize(faces.vertices.size());
-  // start[v] counts up while v's entries are filled; afterwards start[v] is where v + 1's
-  // entries begin, so shifting by one restores the starts without a second array.
-  const std::size_t face_count = faces.offsets.empty() ? 0 : faces.offsets.size() - 1;
-  for (std::uint32_t f = 0; f < face_count; ++f) {
-    const std::uint32_t begin = faces.offsets[f], end = faces.offsets[f + 1], n = end - begin;
-    for (std::uint32_t c = begin; c < end; ++c) {
-      CornerEntry& entry = index.entries[index.start[faces.vertices[c]]++];
-      entry.face = f;
-      entry.corner = c;
-      entry.degree = n;
-      entry.prev = faces.vertices[c == begin ? end - 1 : c - 1];
-      entry.next = faces.vertices[c + 1 == end ? begin : c + 1];
-    }
-  }
-  for (std::uint32_t v = vertex_count; v > 0; --v) index.start[v] = index.start[v - 1];
-  index.start[0] = 0;
-  return index;
-}
-
 class Planner {
  public:
   // Faces up to this degree look for their best next corner (quadratic in the degree); larger
@@ -68,8 +28,8 @@ class Planner {
   // every lookup next to it linear); the same on both sides, so still deterministic.
   static constexpr std::uint32_t kCornerLimit = 256;
 
-  Planner(std::uint32_t vertex_count, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit)
-      : faces_(faces), index_(index_corners(vertex_count, faces)), decoded_(vertex_count, 0), visit_(visit) {}
+  Planner(const CornerIndex& index, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit)
+      : faces_(faces), index_(index), decoded_(index.start.size() - 1, 0), visit_(visit) {}
 
   void run(std::uint32_t vertex_count) {
     const std::size_t face_count = faces_.offsets.empty() ? 0 : faces_.offsets.size() - 1;
@@ -237,7 +197,7 @@ class Planner {
   }
 
   GeometryFaces faces_;
-  CornerIndex index_;
+  const CornerIndex& index_;
   std::vector<std::uint8_t> decoded_;
   const std::function<void(const PlannedVertex&)>& visit_;
   std::uint32_t last_ = kNoVertex;  // the position planned last
@@ -247,6 +207,31 @@ class Planner {
 
 }  // namespace
 
+CornerIndex index_corners(std::uint32_t vertex_count, GeometryFaces faces) {
+  CornerIndex index;
+  index.start.assign(std::size_t(vertex_count) + 1, 0);
+  for (const std::uint32_t v : faces.vertices) ++index.start[v + 1];
+  for (std::uint32_t v = 0; v < vertex_count; ++v) index.start[v + 1] += index.start[v];
+  index.entries.resize(faces.vertices.size());
+  // start[v] counts up while v's entries are filled; afterwards start[v] is where v + 1's
+  // entries begin, so shifting by one restores the starts without a second array.
+  const std::size_t face_count = faces.offsets.empty() ? 0 : faces.offsets.size() - 1;
+  for (std::uint32_t f = 0; f < face_count; ++f) {
+    const std::uint32_t begin = faces.offsets[f], end = faces.offsets[f + 1], n = end - begin;
+    for (std::uint32_t c = begin; c < end; ++c) {
+      CornerEntry& entry = index.entries[index.start[faces.vertices[c]]++];
+      entry.face = f;
+      entry.corner = c;
+      entry.degree = n;
+      entry.prev = faces.vertices[c == begin ? end - 1 : c - 1];
+      entry.next = faces.vertices[c + 1 == end ? begin : c + 1];
+    }
+  }
+  for (std::uint32_t v = vertex_count; v > 0; --v) index.start[v] = index.start[v - 1];
+  index.start[0] = 0;
+  return index;
+}
+
 std::int32_t polygon_coefficient(std::uint32_t degree) {
   if (degree < 4) return 0;
   if (degree < kTableEnd) return kCoefficients[degree - 4];
@@ -255,15 +240,24 @@ std::int32_t polygon_coefficient(std::uint32_t degree) {
 }
 
 std::vector<PlannedVertex> plan_prediction(std::uint32_t vertex_count, GeometryFaces faces) {
-  std::vector<PlannedVertex> plan;
-  plan.reserve(vertex_count);
-  plan_prediction(vertex_count, faces, [&](const PlannedVertex& p) { plan.push_back(p); });
-  return plan;
+  return plan_prediction(index_corners(vertex_count, faces), faces);
 }
 
 void plan_prediction(std::uint32_t vertex_count, GeometryFaces faces,
                      const std::function<void(const PlannedVertex&)>& visit) {
-  Planner(vertex_count, faces, visit).run(vertex_count);
+  plan_prediction(index_corners(vertex_count, faces), faces, visit);
+}
+
+std::vector<PlannedVertex> plan_prediction(const CornerIndex& index, GeometryFaces faces) {
+  std::vector<PlannedVertex> plan;
+  plan.reserve(index.start.size() - 1);
+  plan_prediction(index, faces, [&](const PlannedVertex& p) { plan.push_back(p); });
+  return plan;
+}
+
+void plan_prediction(const CornerIndex& index, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit) {
+  const std::uint32_t vertex_count = static_cast<std::uint32_t>(index.start.size() - 1);
+  Planner(index, faces, visit).run(vertex_count);
 }
 
 }  // namespace ps::geometry

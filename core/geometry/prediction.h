@@ -37,6 +37,23 @@ struct PlannedVertex {
   Candidate candidates[kMaxCandidates];
 };
 
+// Per vertex, the corners that reference it in face order, each with what the rules look at
+// first: its face, degree and the two neighbours in the cycle. Keeping these beside the corner
+// makes the across search (the planner's innermost loop) read one array sequentially instead
+// of jumping into the face offsets and cycles for every corner it looks at. The coder reuses
+// it for the faces around a NEAR reference.
+struct CornerEntry {
+  std::uint32_t face = 0;
+  std::uint32_t corner = 0;  // index into faces.vertices
+  std::uint32_t degree = 0;  // of the face
+  std::uint32_t prev = kNoVertex, next = kNoVertex;  // the cycle's neighbours of this corner
+};
+struct CornerIndex {
+  std::vector<std::uint32_t> start;  // vertex -> first entry (vertex_count + 1 of them)
+  std::vector<CornerEntry> entries;
+};
+CornerIndex index_corners(std::uint32_t vertex_count, GeometryFaces faces);
+
 // Every position exactly once: those the faces reference in walking order, then the rest in
 // index order.
 std::vector<PlannedVertex> plan_prediction(std::uint32_t vertex_count, GeometryFaces faces);
@@ -44,6 +61,9 @@ std::vector<PlannedVertex> plan_prediction(std::uint32_t vertex_count, GeometryF
 // each position right away instead of first storing a plan of 72 bytes per position.
 void plan_prediction(std::uint32_t vertex_count, GeometryFaces faces,
                      const std::function<void(const PlannedVertex&)>& visit);
+// The same over a corner index the caller made of `faces` (and keeps for itself).
+std::vector<PlannedVertex> plan_prediction(const CornerIndex& index, GeometryFaces faces);
+void plan_prediction(const CornerIndex& index, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit);
 
 // c_n = 2 cos(2 pi / n) in 16-bit fixed point (n >= 4).
 std::int32_t polygon_coefficient(std::uint32_t degree);

@@ -114,12 +114,12 @@ class Decoder {
     }
   }
 
-  Grid decode_position(const Grid& prediction, Rule rule, const geometry::PlaneTriangle* plane = nullptr) {
+  Grid decode_position(const Grid& prediction, Rule rule, const PlaneCorners* corners = nullptr) {
     // Three corrector symbols of 32-symbol models, each keeping at least 1/65536 of the range,
     // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
     // bounds what a hostile block can make the decoder allocate.
     if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
-    geometry::NormalAxis axis = models_.axis_for(plane, rule);
+    geometry::NormalAxis axis = models_.axis_for(positions_, corners, rule);
     const std::array<std::int64_t, 3> d = axis.from_coded(models_.correctors.decode(*decoder_, rule, Models::kOnePrediction));
     models_.learn_axis(rule, axis, d);
     Grid g;
@@ -136,8 +136,8 @@ class Decoder {
     return boundary_.active_vertex(index);
   }
 
-  std::uint32_t decode_new(const Grid& prediction, Rule rule, const geometry::PlaneTriangle* plane = nullptr) {
-    const Grid g = decode_position(prediction, rule, plane);
+  std::uint32_t decode_new(const Grid& prediction, Rule rule, const PlaneCorners* corners = nullptr) {
+    const Grid g = decode_position(prediction, rule, corners);
     if (vertices_ >= 0xFFFFFFFFull) damaged("more vertices than a stream can number");
     sink_.vertex(positions_.value(g));
     return boundary_.add_vertex(g, vertices_++);
@@ -194,8 +194,8 @@ class Decoder {
         const Grid across = boundary_.edge(he).across;
         const Grid prediction = n == 3 ? positions_.parallelogram(position(0), position(1), across)
                                        : positions_.parallelogram(position(1), position(1), across);
-        const geometry::PlaneTriangle plane = positions_.plane(position(0), across, position(1));
-        named_[2] = decode_new(prediction, Rule::across, &plane);
+        const PlaneCorners corners{position(0), across, position(1)};
+        named_[2] = decode_new(prediction, Rule::across, &corners);
       } else if (op == kJoin) {
         named_[2] = decode_old(kJoin, 2);
       } else {
@@ -206,9 +206,9 @@ class Decoder {
     for (std::size_t j = first; j < n; ++j) {
       const std::uint32_t next = models_.next_model(op, j + 1 == n).decode(*decoder_);
       if (next == kNew) {
-        const geometry::PlaneTriangle plane = positions_.plane(position(j - 1), position(j - 2), position(j - 3));
+        const PlaneCorners corners{position(j - 1), position(j - 2), position(j - 3)};
         named_[j] = decode_new(positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)),
-                               Rule::within, &plane);
+                               Rule::within, &corners);
       } else if (next == kAlong) {
         named_[j] = boundary_.edge(choose(boundary_.vertex(named_[j - 1]).incoming)).from;
       } else {

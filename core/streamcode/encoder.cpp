@@ -218,11 +218,11 @@ class Encoder final : public StreamEncoder {
 
   // The input position at the current state (the float mode's step moves), coded.
   Grid code_position(const std::array<double, 3>& position, const Grid& prediction, Rule rule,
-                     const geometry::PlaneTriangle* plane = nullptr) {
+                     const PlaneCorners* corners = nullptr) {
     const double before = encoder_.bits_spent();
     const Grid g = positions_.represent(position);
     const Corrector d = positions_.corrector(g, prediction);
-    geometry::NormalAxis axis = models_.axis_for(plane, rule);
+    geometry::NormalAxis axis = models_.axis_for(positions_, corners, rule);
     models_.correctors.encode(encoder_, rule, Models::kOnePrediction, axis.to_coded(d));
     models_.learn_axis(rule, axis, d);
     charge(rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
@@ -246,9 +246,9 @@ class Encoder final : public StreamEncoder {
 
   // A new corner: its position, then it joins the active set.
   std::uint32_t code_new(StreamIndex input, const Grid& prediction, Rule rule,
-                         const geometry::PlaneTriangle* plane = nullptr) {
+                         const PlaneCorners* corners = nullptr) {
     InputVertex* v = inputs_.find(input);
-    const Grid g = code_position(pending_[v->pending].position, prediction, rule, plane);
+    const Grid g = code_position(pending_[v->pending].position, prediction, rule, corners);
     free_pending_.push_back(v->pending);
     v->pending = kNone;
     v->slot = boundary_.add_vertex(g, stats_.vertices++);
@@ -376,8 +376,8 @@ class Encoder final : public StreamEncoder {
         const Grid& across = boundary_.edge(he).across;
         const Grid prediction = n == 3 ? positions_.parallelogram(position(0), position(1), across)
                                        : positions_.parallelogram(position(1), position(1), across);
-        const geometry::PlaneTriangle plane = positions_.plane(position(0), across, position(1));
-        named_[2] = code_new(rotated_[2], prediction, Rule::across, &plane);
+        const PlaneCorners corners{position(0), across, position(1)};
+        named_[2] = code_new(rotated_[2], prediction, Rule::across, &corners);
         ++stats_.add;
       } else if (op == kJoin) {
         named_[2] = slot_of(rotated_[2]);
@@ -395,9 +395,9 @@ class Encoder final : public StreamEncoder {
       if (!active_now(rotated_[j])) {
         model.encode(encoder_, kNew);
         charge(&StreamCodeBits::next);
-        const geometry::PlaneTriangle plane = positions_.plane(position(j - 1), position(j - 2), position(j - 3));
+        const PlaneCorners corners{position(j - 1), position(j - 2), position(j - 3)};
         named_[j] = code_new(rotated_[j], positions_.parallelogram(position(j - 1), position(j - 3), position(j - 2)),
-                             Rule::within, &plane);
+                             Rule::within, &corners);
         continue;
       }
       named_[j] = slot_of(rotated_[j]);

@@ -12,6 +12,7 @@
 #include "core/geometry/corrector_coder.h"
 #include "core/geometry/normal_axis.h"
 #include "core/streamcode/boundary.h"
+#include "core/streamcode/positions.h"
 
 namespace ps::streamcode {
 
@@ -72,13 +73,16 @@ struct Models {
   // class WITHIN).
   bool normal_axis = true;
   geometry::NormalAxisChooser normal_axes;
-  // The normal axis of a position predicted by `rule` in `plane` (nullptr: none), and
-  // learning from its correctors d once coded.
+  // The normal axis of a position predicted by `rule` in the triangle of `corners` (nullptr:
+  // none; the plane is only computed when the stream uses the normal axis), and learning from
+  // its correctors d once coded.
   static geometry::NormalAxisChooser::Class axis_class(geometry::Rule rule) {
     return rule == geometry::Rule::within ? geometry::NormalAxisChooser::kWithin : geometry::NormalAxisChooser::kAcrossOne;
   }
-  geometry::NormalAxis axis_for(const geometry::PlaneTriangle* plane, geometry::Rule rule) const {
-    return normal_axis && plane ? normal_axes.axis_for(plane, 1, axis_class(rule)) : geometry::NormalAxis{};
+  geometry::NormalAxis axis_for(const Positions& positions, const PlaneCorners* corners, geometry::Rule rule) const {
+    if (!normal_axis || !corners) return {};
+    const geometry::PlaneTriangle plane = positions.plane(*corners);
+    return normal_axes.axis_for(&plane, 1, axis_class(rule));
   }
   void learn_axis(geometry::Rule rule, const geometry::NormalAxis& axis, const std::array<std::int64_t, 3>& d) {
     normal_axes.learn(axis_class(rule), axis, d);

@@ -134,20 +134,17 @@ float Positions::from_code(std::int64_t c) const {
   return c < 0 ? -f : f;
 }
 
-geometry::PlaneTriangle Positions::plane(const Grid& p1, const Grid& p2, const Grid& p3) const {
+geometry::PlaneTriangle Positions::plane(const PlaneCorners& corners) const {
+  const bool grid = mode_ == PositionMode::quantized;
   const auto point = [&](const Grid& g) {
     std::array<std::int64_t, 3> p;
     for (int k = 0; k < 3; ++k) {
-      if (mode_ == PositionMode::quantized) {
-        p[k] = g[k];
-      } else {
-        const std::int64_t c = code(float_of(g[k]));
-        p[k] = c < -kLinear ? -kLinear : c > kLinear ? kLinear : c;
-      }
+      const std::int64_t c = grid ? g[k] : code(float_of(g[k]));
+      p[k] = c < -kLinear ? -kLinear : c > kLinear ? kLinear : c;  // grid values are below 2^24
     }
     return p;
   };
-  return {point(p1), point(p2), point(p3)};
+  return {point(corners[0]), point(corners[1]), point(corners[2])};
 }
 
 Corrector Positions::corrector(const Grid& actual, const Grid& prediction) const {

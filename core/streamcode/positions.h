@@ -41,6 +41,9 @@ namespace ps::streamcode {
 
 enum class PositionMode : std::uint8_t { quantized = 1, floating = 2 };
 using Corrector = std::array<std::int64_t, 3>;
+// The three corners whose triangle a parallelogram was made in (p1, p2, p3: the normal is
+// (p1 - p2) x (p3 - p2)), for the normal axis.
+using PlaneCorners = std::array<Grid, 3>;
 
 class Positions {
  public:
@@ -73,7 +76,7 @@ class Positions {
   // A coded value as a point of the linear grid the correctors count in, for the normal axis
   // (version 5): mode 1 the grid integers; mode 2 lossy the codes at the current step, clamped
   // to +-2^24 (beyond T codes count floats, not steps: a rough point is still a valid plane).
-  geometry::PlaneTriangle plane(const Grid& p1, const Grid& p2, const Grid& p3) const;
+  geometry::PlaneTriangle plane(const PlaneCorners& corners) const;
   // actual - prediction, wrapped.
   Corrector corrector(const Grid& actual, const Grid& prediction) const;
   // prediction + d; false when the result is not a coded value (damaged input).

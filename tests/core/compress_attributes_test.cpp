@@ -290,20 +290,12 @@ constexpr ConnectivityCoder kCoders[] = {ConnectivityCoder::degree, Connectivity
                                          ConnectivityCoder::face_fixer_decoder_order,
                                          ConnectivityCoder::face_fixer_quad_grids, ConnectivityCoder::edgebreaker};
 
-IndexedMesh generated(Shape shape, std::uint64_t faces) {
-  MeshBuilder builder;
-  GenerateOptions options;
-  options.faces = faces;
-  generate(shape, options, builder);
-  return builder.take();
-}
-
 std::vector<std::pair<std::string, IndexedMesh>> decorated_meshes() {
   std::vector<std::pair<std::string, IndexedMesh>> all;
   all.emplace_back("mixed polygons", decorate(coding_fixtures::mixed_polygons(4, 3)));
   all.emplace_back("quad grid", decorate(coding_fixtures::grid(9, 8)));
   all.emplace_back("holed slab", decorate(coding_fixtures::holed_slab(2)));
-  all.emplace_back("generated nonmanifold", decorate(generated(Shape::nonmanifold, 0)));
+  all.emplace_back("generated nonmanifold", decorate(coding_fixtures::generated(Shape::nonmanifold, 0)));
   all.emplace_back("fin and bowtie", decorate(fixtures::disjoint_union(fixtures::cube_with_fin(), fixtures::bowtie())));
   {
     IndexedMesh mesh = coding_fixtures::grid(3, 2);

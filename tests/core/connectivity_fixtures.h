@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/generate/generate.h"
 #include "core/mesh/mesh.h"
 
 namespace ps::coding_fixtures {
@@ -197,6 +198,16 @@ inline IndexedMesh mixed_polygons(int w, int h) {
     }
   }
   return mesh;
+}
+
+// A generated shape (core/generate) as an indexed mesh.
+inline IndexedMesh generated(Shape shape, std::uint64_t faces, std::uint64_t seed = 0) {
+  MeshBuilder builder;
+  GenerateOptions options;
+  options.faces = faces;
+  options.seed = seed;
+  generate(shape, options, builder);
+  return builder.take();
 }
 
 // Appends b to a (a second component).

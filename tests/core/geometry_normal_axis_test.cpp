@@ -28,15 +28,6 @@ GeometryOptions at_bits(unsigned bits, bool normal_axis = true) {
   return options;
 }
 
-IndexedMesh generated(Shape shape, std::uint64_t faces) {
-  MeshBuilder builder;
-  GenerateOptions options;
-  options.faces = faces;
-  options.seed = 5;
-  generate(shape, options, builder);
-  return builder.take();
-}
-
 GeometryFaces faces_of(const IndexedMesh& mesh) { return {mesh.face_offsets, mesh.face_vertices}; }
 
 // Every position within half a grid step (and a little double rounding) of the input.
@@ -97,7 +88,7 @@ TEST(GeometryNormalAxis, NeverLargerThanTheOlderRevisions) {
       {"mixed polygons", coding_fixtures::mixed_polygons(9, 7)},
   };
   for (const Shape shape : {Shape::random_poly, Shape::sphere, Shape::nonmanifold})
-    meshes.emplace_back(std::string(shape_name(shape)), generated(shape, 600));
+    meshes.emplace_back(std::string(shape_name(shape)), coding_fixtures::generated(shape, 600, 5));
   for (const auto& [name, mesh] : meshes) {
     for (const unsigned bits : {8u, 12u, 16u}) {
       SCOPED_TRACE(name + " at " + std::to_string(bits) + " bits");

@@ -32,12 +32,7 @@ constexpr ConnectivityCoder kAllCoders[] = {ConnectivityCoder::degree, Connectiv
                                             ConnectivityCoder::face_fixer_quad_grids};
 
 IndexedMesh generated(Shape shape, std::uint64_t faces, std::uint64_t seed = 3) {
-  MeshBuilder builder;
-  GenerateOptions options;
-  options.faces = faces;
-  options.seed = seed;
-  generate(shape, options, builder);
-  return builder.take();
+  return coding_fixtures::generated(shape, faces, seed);
 }
 
 std::vector<std::pair<std::string, IndexedMesh>> generated_meshes() {

@@ -4,24 +4,14 @@
 // if the bound were lost.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
-
 #include "core/common/error.h"
 #include "core/streamcode/container.h"
+#include "tests/core/golden_file.h"
 #include "tests/core/stream_test_util.h"
 #include "tests/core/streamcode_test_support.h"
 
 namespace ps {
 namespace {
-
-std::vector<std::uint8_t> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string data(const std::string& name) { return std::string(POLYSTREAM_TEST_DATA) + "/streamcode/" + name; }
 
 // One triangle repeated: every copy adds three open half-edges at the same three vertices, so
 // the fan's lists grow by one per face. Finding the half-edge a face runs against scanned them
@@ -36,10 +26,7 @@ IndexedMesh duplicated_triangle(std::uint32_t copies) {
 
 TEST(StreamCodeBounded, ADuplicatedTriangleFanCodesAndDecodesEveryCopy) {
   const std::vector<std::uint8_t> encoded = test::encode_indexed(duplicated_triangle(30000));
-  if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr)
-    std::ofstream(data("duplicated_triangle_30000.pss"), std::ios::binary)
-        .write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
-  const std::vector<std::uint8_t> stored = read_bytes(data("duplicated_triangle_30000.pss"));
+  const std::vector<std::uint8_t> stored = test::golden_file("streamcode/duplicated_triangle_30000.pss", encoded);
   EXPECT_EQ(encoded, stored);
   const test::DecodedStream decoded = test::decode_all(stored, "duplicated_triangle_30000.pss");
   ASSERT_EQ(decoded.positions.size(), 3u);
@@ -121,10 +108,7 @@ TEST(StreamCodeBounded, ABoxWhoseExtentOverflowsIsRefused) {
   header.box = BoundingBox{{-1e308, 0, 0}, {1e308, 1, 1}};
   std::vector<std::uint8_t> file = streamcode::header_bytes(header);
   streamcode::append_end(file, 0, 0);
-  if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr)
-    std::ofstream(data("damaged_box_extent.pss"), std::ios::binary)
-        .write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
-  const std::vector<std::uint8_t> stored = read_bytes(data("damaged_box_extent.pss"));
+  const std::vector<std::uint8_t> stored = test::golden_file("streamcode/damaged_box_extent.pss", file);
   EXPECT_EQ(file, stored);
   test::RecordingSink sink;
   EXPECT_EQ(test::error_of([&] { decode_stream_code(stored, "box.pss", sink); }),

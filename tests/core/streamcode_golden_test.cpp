@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "tests/core/golden_file.h"
 #include "tests/core/stream_test_util.h"
 #include "tests/core/streamcode_test_support.h"
 
@@ -22,11 +23,8 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
 std::string golden(const std::string& name) { return std::string(POLYSTREAM_TEST_DATA) + "/streamcode/" + name; }
 
 void check_golden(const std::string& name, const std::vector<std::uint8_t>& encoded) {
-  const std::string path = golden(name);
-  if (std::getenv("POLYSTREAM_REGENERATE_GOLDEN") != nullptr)
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(encoded.data()), std::streamsize(encoded.size()));
-  const std::vector<std::uint8_t> golden = read_bytes(path);
-  ASSERT_FALSE(golden.empty()) << "missing golden file " << path << " (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
+  const std::vector<std::uint8_t> golden = test::golden_file("streamcode/" + name, encoded);
+  ASSERT_FALSE(golden.empty()) << "missing golden file " << name << " (POLYSTREAM_REGENERATE_GOLDEN=1 writes it)";
   EXPECT_EQ(encoded, golden) << "the bitstream changed: bump the version or keep decoding the old one";
 }
 
