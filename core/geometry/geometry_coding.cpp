@@ -14,6 +14,7 @@
 #include "core/common/input.h"
 #include "core/geometry/corrector_coder.h"
 #include "core/geometry/free_positions.h"
+#include "core/geometry/grid_coder.h"
 #include "core/geometry/geometry.h"
 #include "core/geometry/normal_axis.h"
 #include "core/geometry/prediction.h"
@@ -22,6 +23,9 @@ namespace ps {
 namespace {
 
 using geometry::CorrectorCoder;
+using geometry::GridCoder;
+using geometry::GridPoints;
+using geometry::GridTop;
 using geometry::PlannedVertex;
 using geometry::ReferenceCoder;
 using geometry::Rule;
@@ -38,9 +42,6 @@ bool fits_float(double value) {
 
 // --- predictions -----------------------------------------------------------------------------
 
-// The floor of a / b for b > 0 (integer division truncates towards zero).
-std::int64_t floor_divide(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-
 // A prediction and how much its candidates disagreed (CorrectorCoder::spread_of).
 template <typename T>
 struct Predicted {
@@ -48,135 +49,14 @@ struct Predicted {
   std::uint8_t spread = 0;
 };
 
-// Quantized: each candidate's own prediction per axis, integers.
-struct GridCandidates {
-  std::array<std::array<std::int64_t, geometry::kMaxCandidates>, 3> value{};
-  int count = 0;
-  CorrectorCoder::Spreads spreads{};
-  std::uint64_t range = 0;  // the largest max - min of the candidates over the axes
-};
-
-// Whether the encoder chooses the candidates (revision 3: WITHIN too).
-bool selectable(const GridCandidates& g, Rule rule, bool revision3) {
-  return CorrectorCoder::selectable(rule, g.count, g.spreads) ||
-         (revision3 && CorrectorCoder::selectable_within(rule, g.count, g.range));
+// A NEAR offset's normal axis (revision 3): the plane of the surface around its reference.
+geometry::NormalAxis near_axis(const GridCoder& coder, const geometry::CornerIndex& corners, std::uint32_t reference,
+                               const GridPoints& q) {
+  if (!coder.normal_axis()) return {};
+  geometry::PlaneTriangle triangles[geometry::kMaxPlaneFaces];
+  const int count = geometry::triangles_around(corners, reference, q, triangles);
+  return coder.axes.axis_for(triangles, count, geometry::NormalAxisChooser::kNear);
 }
-
-GridCandidates grid_candidates(const PlannedVertex& p, const std::vector<std::array<std::uint32_t, 3>>& q) {
-  GridCandidates g;
-  g.count = p.count;
-  if (p.count == 0) return g;
-  const bool parallelogram = p.rule != Rule::delta && p.rule != Rule::none;
-  // Candidate by candidate, so each one's three positions are read once for all axes.
-  for (int c = 0; c < p.count; ++c) {
-    const geometry::Candidate& candidate = p.candidates[c];
-    const std::array<std::uint32_t, 3>& first = q[candidate.p1];
-    for (int k = 0; k < 3; ++k) g.value[k][c] = first[k];
-    if (!parallelogram) continue;
-    const std::array<std::uint32_t, 3>& second = q[candidate.p2];
-    const std::array<std::uint32_t, 3>& third = q[candidate.p3];
-    if (candidate.coefficient == 0) {  // ACROSS and quads: the plain parallelogram (the same value)
-      for (int k = 0; k < 3; ++k) g.value[k][c] = std::int64_t(first[k]) - second[k] + third[k];
-      continue;
-    }
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t p1 = first[k], p2 = second[k], p3 = third[k];
-      g.value[k][c] = p1 + ((std::int64_t(candidate.coefficient) * (p1 - p2) + 32768) >> 16) - p2 + p3;
-    }
-  }
-  const int spread_candidates = p.rule == Rule::across ? p.count : 1;
-  for (int k = 0; k < 3; ++k) {
-    const auto [low, high] = std::minmax_element(g.value[k].begin(), g.value[k].begin() + p.count);
-    const std::uint64_t range = static_cast<std::uint64_t>(*high - *low);
-    g.spreads[k] = CorrectorCoder::spread_of(range, spread_candidates);
-    g.range = std::max(g.range, range);
-  }
-  return g;
-}
-
-// The mean of the candidates in `mask` (bit c: candidate c) rounded, clamped into [0, top].
-std::int64_t grid_prediction(const GridCandidates& g, int k, unsigned mask, std::uint32_t top) {
-  std::int64_t sum = 0, used = 0;
-  for (int c = 0; c < g.count; ++c)
-    if (mask >> c & 1u) {
-      sum += g.value[k][c];
-      ++used;
-    }
-  if (used == 0) return 0;
-  const std::int64_t prediction = floor_divide(2 * sum + used, 2 * used);
-  return prediction < 0 ? 0 : prediction > top ? top : prediction;
-}
-
-// The spreads in the order the normal axis codes the axes.
-CorrectorCoder::Spreads permuted(const CorrectorCoder::Spreads& spreads, const geometry::NormalAxis& axis) {
-  return {spreads[axis.order[0]], spreads[axis.order[1]], spreads[axis.order[2]]};
-}
-
-unsigned all_candidates(const GridCandidates& g) { return (1u << g.count) - 1; }
-
-// The corrector of `actual` against `prediction`, wrapped into the axis' range.
-std::int64_t wrapped_corrector(std::int64_t actual, std::int64_t prediction, std::uint32_t top) {
-  const std::int64_t range = std::int64_t(top) + 1, low = -(range / 2);
-  std::int64_t d = actual - prediction;
-  if (d < low) d += range;
-  else if (d > low + range - 1) d -= range;
-  return d;
-}
-
-// The sum of the correctors' bit widths: the encoder's estimate of their cost.
-int corrector_widths(const std::array<std::int64_t, 3>& d) {
-  int widths = 0;
-  for (const std::int64_t x : d) widths += static_cast<int>(std::bit_width(static_cast<std::uint64_t>(x < 0 ? -x : x)));
-  return widths;
-}
-
-// The encoder's choice of candidates when it may choose (CorrectorCoder::selectable): the
-// subset whose correctors are shortest (sum of bit widths; ties: the most candidates first,
-// then the lowest mask).
-unsigned choose_candidates(const GridCandidates& g, const std::array<std::uint32_t, 3>& actual,
-                           const std::array<std::uint32_t, 3>& top) {
-  unsigned best = all_candidates(g);
-  int best_cost = INT32_MAX;
-  for (unsigned mask = all_candidates(g); mask > 0; --mask) {
-    std::array<std::int64_t, 3> d;
-    for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(actual[k], grid_prediction(g, k, mask, top[k]), top[k]);
-    const int cost = corrector_widths(d);
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = mask;
-    }
-  }
-  return best;
-}
-
-// Revision 3's normal axes along one stream: encoder and decoder make the same calls, the
-// position's rule as coded (NEAR for a free position coded next to `reference`). Off, every
-// position keeps x y z.
-class NormalAxes {
- public:
-  NormalAxes(bool on, const geometry::CornerIndex& corners) : on_(on), corners_(corners) {}
-  bool on() const { return on_; }
-  geometry::NormalAxis axis(const PlannedVertex& p, Rule rule, std::uint32_t reference,
-                            const std::vector<std::array<std::uint32_t, 3>>& q) const {
-    if (!on_) return {};
-    if (rule != Rule::near) return chooser_.axis_for(p, q);
-    // A NEAR offset's plane is the surface around its reference.
-    geometry::PlaneTriangle triangles[geometry::kMaxPlaneFaces];
-    const int count = geometry::triangles_around(corners_, reference, q, triangles);
-    return chooser_.axis_for(triangles, count, geometry::NormalAxisChooser::kNear);
-  }
-  // After the position's correctors d (x y z) were coded through `axis`.
-  void learn(const PlannedVertex& p, Rule rule, const geometry::NormalAxis& axis, const std::array<std::int64_t, 3>& d) {
-    if (!on_) return;
-    chooser_.learn(rule == Rule::near ? geometry::NormalAxisChooser::kNear : geometry::NormalAxisChooser::class_of(p),
-                   axis, d);
-  }
-
- private:
-  bool on_;
-  const geometry::CornerIndex& corners_;
-  geometry::NormalAxisChooser chooser_;
-};
 
 struct QuantizedCounts {
   std::uint64_t near = 0, selections = 0, subsets = 0;
@@ -185,55 +65,43 @@ struct QuantizedCounts {
 // The quantized correctors along the plan; `nearest` (per position its nearest referenced
 // one) when some positions are in no face; `normal_axes` for revision 3 (the normal axis and
 // WITHIN selection).
-std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& plan,
-                                           const std::vector<std::array<std::uint32_t, 3>>& q,
-                                           const std::array<std::uint32_t, 3>& top,
-                                           const geometry::CornerIndex& corners,
+std::vector<std::uint8_t> encode_quantized(const std::vector<PlannedVertex>& plan, const GridPoints& q,
+                                           const GridTop& top, const geometry::CornerIndex& corners,
                                            const std::vector<std::uint32_t>* nearest, bool normal_axes,
                                            QuantizedCounts& counts) {
   RangeEncoder encoder;
-  CorrectorCoder correctors;
+  GridCoder coder(normal_axes ? CodedGeometry::kNormalAxisRevision : CodedGeometry::kNearRevision);
   ReferenceCoder references;
-  NormalAxes axes(normal_axes, corners);
   const auto corrector_from = [&](std::uint32_t v, const std::array<std::uint32_t, 3>& prediction) {
     std::array<std::int64_t, 3> d;
-    for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[v][k], prediction[k], top[k]);
+    for (int k = 0; k < 3; ++k) d[k] = geometry::wrapped_corrector(q[v][k], prediction[k], top[k]);
     return d;
   };
   for (const PlannedVertex& p : plan) {
-    const GridCandidates g = grid_candidates(p, q);
-    if (p.in_no_face && nearest) {
-      // NEAR when it looks cheaper than NONE (the previous position).
-      std::array<std::uint32_t, 3> previous{};
-      for (int k = 0; k < 3; ++k) previous[k] = static_cast<std::uint32_t>(grid_prediction(g, k, all_candidates(g), top[k]));
-      const std::array<std::int64_t, 3> from_previous = corrector_from(p.vertex, previous);
-      const std::uint32_t r = (*nearest)[p.vertex];
-      std::array<std::int64_t, 3> from_near{};
-      if (r != geometry::kNoVertex) from_near = corrector_from(p.vertex, q[r]);
-      const bool near = r != geometry::kNoVertex &&
-                        int(references.estimate(r)) + corrector_widths(from_near) < 1 + corrector_widths(from_previous);
-      references.encode(encoder, near ? r : geometry::kNoVertex);
-      const Rule rule = near ? Rule::near : Rule::none;
-      const std::array<std::int64_t, 3>& d = near ? from_near : from_previous;
-      geometry::NormalAxis axis = axes.axis(p, rule, r, q);
-      correctors.encode(encoder, rule, {}, axis.to_coded(d));
-      axes.learn(p, rule, axis, d);
-      counts.near += near;
+    if (!p.in_no_face || !nearest) {
+      coder.encode(encoder, p, q, top);
       continue;
     }
-    unsigned mask = all_candidates(g);
-    if (selectable(g, p.rule, normal_axes)) {
-      mask = choose_candidates(g, q[p.vertex], top);
-      correctors.encode_selection(encoder, p.rule, g.count, mask);
-      ++counts.selections;
-      counts.subsets += mask != all_candidates(g);
-    }
-    std::array<std::int64_t, 3> d;
-    for (int k = 0; k < 3; ++k) d[k] = wrapped_corrector(q[p.vertex][k], grid_prediction(g, k, mask, top[k]), top[k]);
-    geometry::NormalAxis axis = axes.axis(p, p.rule, geometry::kNoVertex, q);
-    correctors.encode(encoder, p.rule, permuted(g.spreads, axis), axis.to_coded(d));
-    axes.learn(p, p.rule, axis, d);
+    // A free position: NEAR when it looks cheaper than NONE (the previous position).
+    const geometry::GridCandidates g = geometry::grid_candidates(p, q);
+    std::array<std::uint32_t, 3> previous{};
+    for (int k = 0; k < 3; ++k)
+      previous[k] = static_cast<std::uint32_t>(geometry::grid_prediction(g, k, geometry::all_candidates(g), top[k]));
+    const std::array<std::int64_t, 3> from_previous = corrector_from(p.vertex, previous);
+    const std::uint32_t r = (*nearest)[p.vertex];
+    std::array<std::int64_t, 3> from_near{};
+    if (r != geometry::kNoVertex) from_near = corrector_from(p.vertex, q[r]);
+    const bool near = r != geometry::kNoVertex && int(references.estimate(r)) + geometry::corrector_widths(from_near) <
+                                                      1 + geometry::corrector_widths(from_previous);
+    references.encode(encoder, near ? r : geometry::kNoVertex);
+    const std::array<std::int64_t, 3>& d = near ? from_near : from_previous;
+    geometry::NormalAxis axis = near ? near_axis(coder, corners, r, q) : coder.axis_for(p, q);
+    coder.correctors.encode(encoder, near ? Rule::near : Rule::none, {}, axis.to_coded(d));
+    coder.learn(near ? geometry::NormalAxisChooser::kNear : geometry::NormalAxisChooser::class_of(p), axis, d);
+    counts.near += near;
   }
+  counts.selections = coder.selections;
+  counts.subsets = coder.subsets;
   return encoder.finish();
 }
 
@@ -489,50 +357,40 @@ std::vector<std::array<double, 3>> decode_geometry(const CodedGeometry& coded, s
     // Revision 2: which positions are decoded, for NEAR's references.
     const bool near_coding = coded.revision >= CodedGeometry::kNearRevision;
     const geometry::CornerIndex corners = geometry::index_corners(vertex_count, faces);
-    NormalAxes axes(coded.normal_axis(), corners);
+    GridCoder coder(coded.revision);
     std::vector<std::uint8_t> decoded(near_coding ? vertex_count : 0, 0);
     ReferenceCoder references;
+    const auto off_grid = [&](std::int64_t d, int axis) {
+      fail(decoder.bytes_read(), "corrector " + std::to_string(d) + " leaves the grid of axis " + std::to_string(axis) +
+                                     " (damaged input)");
+    };
     geometry::plan_prediction(corners, faces, [&](const PlannedVertex& p) {
-      GridCandidates g = grid_candidates(p, q);
-      if (coded.revision == 0) g.spreads = {};
-      Rule rule = p.rule;
-      std::uint32_t reference = geometry::kNoVertex;
-      if (near_coding) {
-        if (p.in_no_face) {
-          if (const std::optional<std::int64_t> r = references.decode(decoder)) {
-            if (*r < 0 || *r >= std::int64_t(vertex_count) || !decoded[std::size_t(*r)])
-              fail(decoder.bytes_read(), "the reference " + std::to_string(*r) + " of free position " +
-                                             std::to_string(p.vertex) + " is not a position decoded before it (damaged input)");
-            rule = Rule::near;
-            reference = static_cast<std::uint32_t>(*r);
-            for (int k = 0; k < 3; ++k) g.value[k][0] = q[reference][k];
-            g.count = 1;
-          }
-        }
-        decoded[p.vertex] = 1;
+      std::optional<std::int64_t> reference;
+      if (near_coding && p.in_no_face) {
+        reference = references.decode(decoder);
+        if (reference && (*reference < 0 || *reference >= std::int64_t(vertex_count) || !decoded[std::size_t(*reference)]))
+          fail(decoder.bytes_read(), "the reference " + std::to_string(*reference) + " of free position " +
+                                         std::to_string(p.vertex) + " is not a position decoded before it (damaged input)");
       }
-      unsigned mask = all_candidates(g);
-      if (coded.revision > 0 && selectable(g, p.rule, axes.on())) {
-        mask = correctors.decode_selection(decoder, p.rule, g.count);
-        ++selections;
-        subsets += mask != all_candidates(g);
+      if (near_coding) decoded[p.vertex] = 1;
+      if (reference) {
+        // NEAR: an offset from the reference in the plane of the surface around it.
+        const std::uint32_t r = static_cast<std::uint32_t>(*reference);
+        geometry::NormalAxis axis = near_axis(coder, corners, r, q);
+        const std::array<std::int64_t, 3> d = axis.from_coded(coder.correctors.decode(decoder, Rule::near, {}));
+        coder.learn(geometry::NormalAxisChooser::kNear, axis, d);
+        for (int k = 0; k < 3; ++k)
+          if (!geometry::apply_corrector(q[r][k], d[k], top[k], q[p.vertex][k])) off_grid(d[k], k);
+      } else if (const std::optional<std::array<std::uint32_t, 3>> value = coder.decode(decoder, p, q, top)) {
+        q[p.vertex] = *value;
+      } else {
+        off_grid(coder.bad_corrector, coder.bad_axis);
       }
-      geometry::NormalAxis axis = axes.axis(p, rule, reference, q);
-      const std::array<std::int64_t, 3> d = axis.from_coded(correctors.decode(decoder, rule, permuted(g.spreads, axis)));
-      axes.learn(p, rule, axis, d);
-      for (int k = 0; k < 3; ++k) {
-        const std::int64_t range = std::int64_t(top[k]) + 1;
-        std::int64_t value = grid_prediction(g, k, mask, top[k]) + d[k];
-        if (value < 0) value += range;
-        else if (value >= range) value -= range;
-        if (value < 0 || value >= range)
-          fail(decoder.bytes_read(), "corrector " + std::to_string(d[k]) + " leaves the grid of axis " +
-                                         std::to_string(k) + " (damaged input)");
-        q[p.vertex][k] = static_cast<std::uint32_t>(value);
-        positions[p.vertex][k] = grid.dequantize(q[p.vertex][k], k, step);
-      }
-      count(rule);
+      for (int k = 0; k < 3; ++k) positions[p.vertex][k] = grid.dequantize(q[p.vertex][k], k, step);
+      count(reference ? Rule::near : p.rule);
     });
+    selections = coder.selections;
+    subsets = coder.subsets;
   }
   decoder.require_intact(source, stream_offset, "geometry");
   if (!decoder.consumed_exactly()) fail(decoder.bytes_read(), "the stream has bytes after its end");
