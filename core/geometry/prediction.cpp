@@ -4,6 +4,7 @@
 #include "core/geometry/prediction.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace ps::geometry {
 namespace {
@@ -30,6 +31,10 @@ class Planner {
 
   Planner(const CornerIndex& index, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit)
       : faces_(faces), index_(index), decoded_(index.start.size() - 1, 0), visit_(visit) {}
+  // Positions already known (never planned) and the one coded last.
+  Planner(const CornerIndex& index, GeometryFaces faces, std::span<const std::uint8_t> known, std::uint32_t last,
+          const std::function<void(const PlannedVertex&)>& visit)
+      : faces_(faces), index_(index), decoded_(known.begin(), known.end()), visit_(visit), last_(last) {}
 
   void run(std::uint32_t vertex_count) {
     const std::size_t face_count = faces_.offsets.empty() ? 0 : faces_.offsets.size() - 1;
@@ -258,6 +263,13 @@ std::vector<PlannedVertex> plan_prediction(const CornerIndex& index, GeometryFac
 void plan_prediction(const CornerIndex& index, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit) {
   const std::uint32_t vertex_count = static_cast<std::uint32_t>(index.start.size() - 1);
   Planner(index, faces, visit).run(vertex_count);
+}
+
+void plan_prediction(const CornerIndex& index, GeometryFaces faces, std::span<const std::uint8_t> known,
+                     std::uint32_t last, const std::function<void(const PlannedVertex&)>& visit) {
+  const std::uint32_t vertex_count = static_cast<std::uint32_t>(index.start.size() - 1);
+  if (known.size() != vertex_count) throw std::logic_error("plan_prediction: one known flag per position");
+  Planner(index, faces, known, last, visit).run(vertex_count);
 }
 
 }  // namespace ps::geometry

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "core/geometry/geometry.h"
@@ -64,6 +65,12 @@ void plan_prediction(std::uint32_t vertex_count, GeometryFaces faces,
 // The same over a corner index the caller made of `faces` (and keeps for itself).
 std::vector<PlannedVertex> plan_prediction(const CornerIndex& index, GeometryFaces faces);
 void plan_prediction(const CornerIndex& index, GeometryFaces faces, const std::function<void(const PlannedVertex&)>& visit);
+// The plan of the positions not `known` yet (known[v] != 0: coded before, a known reference
+// and never planned), `last` the position coded last (NONE's reference; kNoVertex: none). The
+// streaming coder (format 6) plans each block's new positions this way, over the block's faces
+// and the earlier faces next to them.
+void plan_prediction(const CornerIndex& index, GeometryFaces faces, std::span<const std::uint8_t> known,
+                     std::uint32_t last, const std::function<void(const PlannedVertex&)>& visit);
 
 // c_n = 2 cos(2 pi / n) in 16-bit fixed point (n >= 4).
 std::int32_t polygon_coefficient(std::uint32_t degree);

@@ -48,7 +48,7 @@ void Boundary::push_incoming(std::uint32_t id) {
   else if (v.incoming.size() > kShortList) [[unlikely]] index_incoming(e.to);
 }
 
-std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Grid& across) {
+std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, std::uint32_t before) {
   std::uint32_t id;
   if (free_edges_.empty()) {
     id = static_cast<std::uint32_t>(edges_.size());
@@ -60,7 +60,13 @@ std::uint32_t Boundary::new_edge(std::uint32_t from, std::uint32_t to, const Gri
   HalfEdge& e = edges_[id];
   e.from = from;
   e.to = to;
-  e.across = across;
+  const Vertex& across = vertices_[before];
+  e.across = across.position;
+  if (block_geometry) {
+    e.block = block;
+    e.across_local = across.block == block ? across.block_local : kNone;
+    created_.push_back(id);
+  }
   EdgeList& out = vertices_[from].outgoing;
   e.at_from = static_cast<std::uint32_t>(out.size());
   out.push_back(id);
@@ -103,16 +109,19 @@ void Boundary::free_edge(std::uint32_t id) {
 void Boundary::add_face(std::span<const std::uint32_t> corners) {
   const std::size_t n = corners.size();
   matched_.resize(n);
+  matches_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t a = corners[i], b = corners[i + 1 < n ? i + 1 : 0];
     const std::uint32_t id = find_edge(b, a);
     matched_[i] = id != kNone;
-    if (id != kNone) free_edge(id);
+    if (id == kNone) continue;
+    if (block_geometry) matches_.push_back({b, a, edges_[id].across, edges_[id].block});
+    free_edge(id);
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (matched_[i]) continue;
     const std::uint32_t a = corners[i], b = corners[i + 1 < n ? i + 1 : 0];
-    new_edge(a, b, vertices_[corners[i > 0 ? i - 1 : n - 1]].position);
+    new_edge(a, b, corners[i > 0 ? i - 1 : n - 1]);
   }
   ++faces_;
   distinct_.clear();

@@ -20,6 +20,7 @@ namespace ps::streamcode {
 
 inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 inline constexpr int kCacheSlots = 16;
+inline constexpr std::uint64_t kNoBlock = ~0ull;
 using Grid = std::array<std::int32_t, 3>;
 
 struct HalfEdge {
@@ -28,6 +29,11 @@ struct HalfEdge {
   // costs no search (a vertex of a non-manifold fan may hold thousands).
   std::uint32_t at_from = kNone, at_to = kNone;
   Grid across{};  // the vertex before `from` in the face that made the edge
+  // Format 6, mode 1 (Boundary::block_geometry): the block whose face made the edge and, when
+  // `across` is a vertex new in that block (its position known only at the block's end), its
+  // local id there (BlockGeometry), else kNone.
+  std::uint64_t block = kNoBlock;
+  std::uint32_t across_local = kNone;
 };
 
 // A vertex's open half-edges in one direction. Most active vertices hold one or two, so a few
@@ -42,6 +48,9 @@ struct Vertex {
   std::uint64_t output = 0;         // index in the decoded stream
   std::uint64_t face_mark = 0;      // the last face (add_face's count) that listed it as distinct
   bool indexed = false;             // its incoming edges are in Boundary::long_lists_
+  // Format 6, mode 1: the block in which this vertex last got a local id there, and that id.
+  std::uint64_t block = kNoBlock;
+  std::uint32_t block_local = kNone;
   EdgeList incoming, outgoing;  // open half-edges ending / starting here
 };
 
@@ -60,6 +69,22 @@ class Boundary {
   std::uint32_t active_index(std::uint32_t slot) const { return active_.rank(vertices_[slot].active_at); }
   std::uint32_t active_vertex(std::uint32_t index) const { return active_.at_rank(index); }
   std::uint32_t peak_active() const { return peak_; }
+
+  // Format 6, mode 1 (positions coded at the end of each block, core/streamcode/block_geometry.h):
+  // new half-edges remember the current block and their across vertex's local id, and add_face
+  // reports the open half-edges its edges matched (matches(); the ones made in earlier blocks
+  // stand for faces whose positions are known) and created_edges() lists the half-edges made
+  // in the current block, for the decoder to fill in their across positions at its end.
+  bool block_geometry = false;
+  std::uint64_t block = 0;
+  struct Match {
+    std::uint32_t from, to;  // the matched open half-edge from -> to (the face has to -> from)
+    Grid across;
+    std::uint64_t block;
+  };
+  const std::vector<Match>& matches() const { return matches_; }
+  std::vector<std::uint32_t>& created_edges() { return created_; }
+  HalfEdge& edge(std::uint32_t id) { return edges_[id]; }
 
   // The open half-edge from -> to ending at `to`, or kNone (the first one in `to`'s list).
   // Constant time for a short list, logarithmic for a long one (an index by origin), so that
@@ -98,7 +123,8 @@ class Boundary {
   }
 
  private:
-  std::uint32_t new_edge(std::uint32_t from, std::uint32_t to, const Grid& across);
+  // `before` is the vertex before `from` in the face (the edge's across vertex).
+  std::uint32_t new_edge(std::uint32_t from, std::uint32_t to, std::uint32_t before);
   void free_edge(std::uint32_t id);
 
   std::vector<Vertex> vertices_;
@@ -118,6 +144,8 @@ class Boundary {
   void index_incoming(std::uint32_t slot);
 
   std::vector<std::uint8_t> matched_;  // scratch for add_face
+  std::vector<Match> matches_;
+  std::vector<std::uint32_t> created_;
   std::vector<std::uint32_t> distinct_;
   std::uint64_t faces_ = 0;
   std::uint32_t peak_ = 0;

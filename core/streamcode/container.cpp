@@ -17,7 +17,7 @@ namespace ps::streamcode {
 namespace {
 
 constexpr char kMagic[4] = {'P', 'S', 'S', 'C'};
-constexpr std::uint8_t kQuantized = 1, kFloating = 2;
+constexpr std::uint8_t kQuantized = 1, kFloating = 2, kBlockQuantized = 3;
 constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
 
 template <typename T>
@@ -42,7 +42,7 @@ std::string hex(std::uint32_t value) {
 std::vector<std::uint8_t> header_bytes(const FileHeader& header) {
   std::vector<std::uint8_t> out(kMagic, kMagic + 4);
   put<std::uint16_t>(out, kVersion);
-  put<std::uint8_t>(out, header.floating ? kFloating : kQuantized);
+  put<std::uint8_t>(out, header.floating ? kFloating : header.block_positions ? kBlockQuantized : kQuantized);
   put<std::uint8_t>(out, static_cast<std::uint8_t>(header.bits));
   if (!header.floating) {
     for (const double x : header.box.min) put(out, x);
@@ -89,10 +89,13 @@ BlockReader::BlockReader(std::span<const std::uint8_t> bytes, std::string name)
   header_.version = version;
   const std::uint64_t mode_at = cursor_.offset();
   const auto mode = cursor_.read_le<std::uint8_t>("the mode");
-  if (mode != kQuantized && mode != kFloating)
+  if (mode != kQuantized && mode != kFloating && !(mode == kBlockQuantized && version >= 6))
     throw Error(source(), Location::byte(mode_at),
-                "unknown position mode " + std::to_string(mode) + " (expected 1, quantized, or 2, float)");
+                "unknown position mode " + std::to_string(mode) +
+                    (version >= 6 ? " (expected 1, quantized, 2, float, or 3, quantized per block)"
+                                  : " (expected 1, quantized, or 2, float)"));
   header_.floating = mode == kFloating;
+  header_.block_positions = mode == kBlockQuantized;
   const std::uint64_t bits_at = cursor_.offset();
   header_.bits = cursor_.read_le<std::uint8_t>("the quantization bits");
   if ((header_.bits < 8 && !(header_.floating && header_.bits == 0)) || header_.bits > 24)

@@ -15,16 +15,18 @@
 
 namespace ps::streamcode {
 
-// Version 4 widens two contexts (the op's holds the previous edge symbol's class, the edge
+// Version 6 adds mode 3 (mode 1's grid, each block's new positions coded at its end:
+// block_geometry.h); modes 1 and 2 are coded as in version 5. Version 4 widens two contexts (the op's holds the previous edge symbol's class, the edge
 // symbol's the face's op; models.h). Version 3 moved a face's corners to the newest end of the
 // active order (boundary.h). Version 2 and 3 files (activation order; the narrow contexts)
 // still decode.
-inline constexpr std::uint16_t kVersion = 5, kOldestVersion = 2;
+inline constexpr std::uint16_t kVersion = 6, kOldestVersion = 2;
 inline constexpr std::uint32_t kMaxBlockOps = 1u << 20;
 
 struct FileHeader {
   std::uint16_t version = kVersion;
-  bool floating = false;  // mode 2, the bounding-box-less float coding (no box); else mode 1
+  bool floating = false;  // mode 2, the bounding-box-less float coding (no box); else mode 1 or 3
+  bool block_positions = false;  // mode 3 (version 6): mode 1's grid, positions per block
   unsigned bits = 16;     // mode 1: 8..24; mode 2: 0 (lossless) or 8..24
   BoundingBox box;        // mode 1 only
   std::optional<std::uint64_t> vertices, faces;

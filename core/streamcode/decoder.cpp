@@ -6,10 +6,12 @@
 // counts agree) and a violation is a ps::Error at the block's byte offset.
 
 #include <algorithm>
+#include <optional>
 
 #include "core/common/error.h"
 #include "core/common/input.h"
 #include "core/geometry/geometry.h"
+#include "core/streamcode/block_geometry.h"
 #include "core/streamcode/container.h"
 #include "core/streamcode/models.h"
 #include "core/streamcode/positions.h"
@@ -31,6 +33,10 @@ class Decoder {
     boundary_.move_to_front = reader.header().version >= 3;
     models_.wide_contexts = reader.header().version >= 4;
     models_.normal_axis = reader.header().version >= 5 && reader.header().bits != 0;
+    if (reader.header().block_positions) {
+      boundary_.block_geometry = true;
+      deferred_.emplace(positions_.grid_top(), boundary_);
+    }
   }
 
   StreamDecodeResult run() {
@@ -49,10 +55,12 @@ class Decoder {
       block_positions_ = 0;
       RangeDecoder decoder(block.stream);
       decoder_ = &decoder;
+      if (deferred_) deferred_->begin(models_.last_position);
       for (std::uint32_t op = 0; op < block.ops; ++op) {
         decode_op();
         check_bytes();
       }
+      if (deferred_) end_block();
       if (!decoder.consumed_exactly())
         fail("damaged: the block's " + std::to_string(block.ops) + " ops do not use exactly its " +
              std::to_string(block.stream.size()) + " coded bytes");
@@ -90,23 +98,77 @@ class Decoder {
               std::to_string(block_->stream.size()) + " coded bytes");
   }
 
+  // Version 6, mode 1: the block's events wait for its positions.
+  struct Event {
+    enum Kind : std::uint8_t { kVertex, kFace, kFinalize } kind;
+    std::uint32_t corners;  // a face's: its corners follow the previous face's in event_corners_
+    std::uint64_t value;    // a vertex: the block's n-th new one; a finalization: the index
+  };
+  void emit_vertex(const Grid& g) {
+    if (!deferred_) {
+      sink_.vertex(positions_.value(g));
+      return;
+    }
+    events_.push_back({Event::kVertex, 0, deferred_->new_vertices() - 1});
+  }
+  void emit_face(std::span<const StreamIndex> corners) {
+    if (!deferred_) {
+      sink_.face(corners);
+      return;
+    }
+    events_.push_back({Event::kFace, static_cast<std::uint32_t>(corners.size()), 0});
+    event_corners_.insert(event_corners_.end(), corners.begin(), corners.end());
+  }
+  void emit_finalize(std::uint64_t index) {
+    if (!deferred_) {
+      sink_.finalize(static_cast<StreamIndex>(index));
+      return;
+    }
+    events_.push_back({Event::kFinalize, 0, index});
+  }
+  // The block's positions, then its events in order.
+  void end_block() {
+    if (!deferred_->decode(*decoder_, models_.block_positions)) damaged("a position off the grid");
+    check_bytes();
+    deferred_->fill_boundary();
+    models_.last_position = deferred_->last();
+    std::size_t corner = 0;
+    for (const Event& e : events_) {
+      if (e.kind == Event::kVertex) {
+        sink_.vertex(positions_.value(deferred_->new_position(static_cast<std::uint32_t>(e.value))));
+      } else if (e.kind == Event::kFinalize) {
+        sink_.finalize(static_cast<StreamIndex>(e.value));
+      } else {
+        sink_.face(std::span<const StreamIndex>(event_corners_).subspan(corner, e.corners));
+        corner += e.corners;
+      }
+    }
+    events_.clear();
+    event_corners_.clear();
+    ++boundary_.block;
+  }
   void decode_op() {
     const auto op = static_cast<Op>(models_.op_model().decode(*decoder_));
     const Op previous = models_.previous_op;
     models_.push_op(op);
     switch (op) {
       case kLone: {
-        const Grid g = decode_position(models_.last_position, Rule::none);
-        sink_.vertex(positions_.value(g));
+        if (deferred_) {
+          count_position();
+          deferred_->add_new(kNone, Grid{});
+          emit_vertex(Grid{});
+        } else {
+          emit_vertex(decode_position(models_.last_position, Rule::none));
+        }
         const std::uint64_t index = vertices_++;
-        if (models_.lone_final.decode(*decoder_)) sink_.finalize(static_cast<StreamIndex>(index));
+        if (models_.lone_final.decode(*decoder_)) emit_finalize(index);
         return;
       }
       case kFinalize: {
         const std::uint32_t slot = decode_active();
         const std::uint64_t output = boundary_.vertex(slot).output;
         boundary_.finalize(slot);
-        sink_.finalize(static_cast<StreamIndex>(output));
+        emit_finalize(output);
         return;
       }
       default:
@@ -115,10 +177,7 @@ class Decoder {
   }
 
   Grid decode_position(const Grid& prediction, Rule rule, const PlaneCorners* corners = nullptr) {
-    // Three corrector symbols of 32-symbol models, each keeping at least 1/65536 of the range,
-    // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
-    // bounds what a hostile block can make the decoder allocate.
-    if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
+    count_position();
     geometry::NormalAxis axis = models_.axis_for(positions_, corners, rule);
     const std::array<std::int64_t, 3> d = axis.from_coded(models_.correctors.decode(*decoder_, rule, Models::kOnePrediction));
     models_.learn_axis(rule, axis, d);
@@ -129,6 +188,13 @@ class Decoder {
     return g;
   }
 
+  // Three corrector symbols of 32-symbol models, each keeping at least 1/65536 of the range,
+  // cost more than 2e-3 bits: no honest block holds 4096 positions per byte. Checking it
+  // bounds what a hostile block can make the decoder allocate.
+  void count_position() {
+    if (++block_positions_ > 4096 * (block_->stream.size() + 8)) damaged("more positions than its bytes can hold");
+  }
+
   std::uint32_t decode_active() {
     if (boundary_.active_count() == 0) damaged("an active-vertex index with no active vertex");
     const std::uint32_t index = decode_active_index(*decoder_, models_, boundary_.active_count());
@@ -137,9 +203,16 @@ class Decoder {
   }
 
   std::uint32_t decode_new(const Grid& prediction, Rule rule, const PlaneCorners* corners = nullptr) {
-    const Grid g = decode_position(prediction, rule, corners);
     if (vertices_ >= 0xFFFFFFFFull) damaged("more vertices than a stream can number");
-    sink_.vertex(positions_.value(g));
+    if (deferred_) {  // the position comes at the block's end
+      count_position();
+      const std::uint32_t slot = boundary_.add_vertex(Grid{}, vertices_++);
+      deferred_->add_new(slot, Grid{});
+      emit_vertex(Grid{});
+      return slot;
+    }
+    const Grid g = decode_position(prediction, rule, corners);
+    emit_vertex(g);
     return boundary_.add_vertex(g, vertices_++);
   }
 
@@ -217,16 +290,17 @@ class Decoder {
       check_bytes();
     }
     boundary_.add_face(named_);
+    if (deferred_) deferred_->add_face(named_);
     output_.resize(n);
     for (std::size_t j = 0; j < n; ++j) output_[j] = static_cast<StreamIndex>(boundary_.vertex(named_[j]).output);
-    sink_.face(output_);
+    emit_face(output_);
     ++faces_;
     // Finalization flags, per distinct corner in cycle order.
     for (const std::uint32_t slot : boundary_.distinct()) {
       if (!models_.final_model(boundary_.vertex(slot), boundary_.open_edges(slot)).decode(*decoder_)) continue;
       const std::uint64_t output = boundary_.vertex(slot).output;
       boundary_.finalize(slot);
-      sink_.finalize(static_cast<StreamIndex>(output));
+      emit_finalize(output);
     }
   }
 
@@ -235,6 +309,9 @@ class Decoder {
   Positions positions_;
   Models models_;
   Boundary boundary_;
+  std::optional<BlockGeometry> deferred_;  // version 6, mode 1: positions at the block's end
+  std::vector<Event> events_;
+  std::vector<StreamIndex> event_corners_;
   RangeDecoder* decoder_ = nullptr;
   const Block* block_ = nullptr;
   std::uint64_t vertices_ = 0, faces_ = 0, block_positions_ = 0;

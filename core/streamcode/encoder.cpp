@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/common/error.h"
 #include "core/common/output.h"
 #include "core/geometry/geometry.h"
 #include "core/stream/index_map.h"
+#include "core/streamcode/block_geometry.h"
 #include "core/streamcode/container.h"
 #include "core/streamcode/models.h"
 #include "core/streamcode/positions.h"
@@ -84,6 +86,12 @@ class Encoder final : public StreamEncoder {
         if (!std::isfinite(file.box.max[k] - file.box.min[k]))
           throw Error(source_, Location::none(), "the stream header's bounding box's extent must be finite (max - min overflows)");
       positions_ = Positions::quantized(file.box, options_.bits);
+      if (options_.block_positions) {  // mode 3: each block's positions at its end
+        file.block_positions = true;
+        boundary_.block_geometry = true;
+        deferred_.emplace(positions_.grid_top(), boundary_);
+        deferred_->begin(models_.last_position);
+      }
     }
     models_.normal_axis = options_.bits != 0;
     file.vertices = header.vertex_count;
@@ -200,9 +208,17 @@ class Encoder final : public StreamEncoder {
     models_.push_op(op);
   }
   void end_op() {
-    if (++ops_in_block_ == options_.faces_per_block) close_block();
+    if (++ops_in_block_ == options_.faces_per_block || (deferred_ && deferred_->corners() > kMaxBlockCorners)) close_block();
   }
+  // A block's positions wait for its end: a block of huge polygons is closed early.
+  static constexpr std::size_t kMaxBlockCorners = std::size_t(1) << 20;
   void close_block() {
+    if (deferred_) {
+      const double before = encoder_.bits_spent();
+      deferred_->encode(encoder_, models_.block_positions, [&](Rule rule) { charge(position_field(rule)); });
+      geometry_bits_ += encoder_.bits_spent() - before;
+      models_.last_position = deferred_->last();
+    }
     const std::vector<std::uint8_t> stream = encoder_.finish();
     coded_bytes_ += stream.size();
     std::vector<std::uint8_t> block;
@@ -214,6 +230,15 @@ class Encoder final : public StreamEncoder {
     encoder_ = RangeEncoder();
     mark_ = encoder_.bits_spent();
     ops_in_block_ = 0;
+    if (deferred_) {
+      ++boundary_.block;
+      deferred_->begin(models_.last_position);
+    }
+  }
+
+  static double StreamCodeBits::* position_field(Rule rule) {
+    return rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
+           : rule == Rule::across ? &StreamCodeBits::across : &StreamCodeBits::within;
   }
 
   // The input position at the current state (the float mode's step moves), coded.
@@ -225,8 +250,7 @@ class Encoder final : public StreamEncoder {
     geometry::NormalAxis axis = models_.axis_for(positions_, corners, rule);
     models_.correctors.encode(encoder_, rule, Models::kOnePrediction, axis.to_coded(d));
     models_.learn_axis(rule, axis, d);
-    charge(rule == Rule::none ? &StreamCodeBits::none : rule == Rule::delta ? &StreamCodeBits::delta
-           : rule == Rule::across ? &StreamCodeBits::across : &StreamCodeBits::within);
+    charge(position_field(rule));
     positions_.learn(g);
     models_.last_position = g;
     geometry_bits_ += encoder_.bits_spent() - before;
@@ -235,7 +259,8 @@ class Encoder final : public StreamEncoder {
 
   void code_lone(std::uint32_t entry, bool finalized) {
     begin_op(kLone);
-    code_position(pending_[entry].position, models_.last_position, Rule::none);
+    if (deferred_) deferred_->add_new(kNone, positions_.represent(pending_[entry].position));
+    else code_position(pending_[entry].position, models_.last_position, Rule::none);
     models_.lone_final.encode(encoder_, finalized);
     charge(&StreamCodeBits::final);
     free_pending_.push_back(entry);
@@ -248,10 +273,12 @@ class Encoder final : public StreamEncoder {
   std::uint32_t code_new(StreamIndex input, const Grid& prediction, Rule rule,
                          const PlaneCorners* corners = nullptr) {
     InputVertex* v = inputs_.find(input);
-    const Grid g = code_position(pending_[v->pending].position, prediction, rule, corners);
+    const std::array<double, 3>& position = pending_[v->pending].position;
+    const Grid g = deferred_ ? positions_.represent(position) : code_position(position, prediction, rule, corners);
     free_pending_.push_back(v->pending);
     v->pending = kNone;
     v->slot = boundary_.add_vertex(g, stats_.vertices++);
+    if (deferred_) deferred_->add_new(v->slot, g);
     if (slot_input_.size() <= v->slot) slot_input_.resize(v->slot + 1);
     slot_input_[v->slot] = input;
     return v->slot;
@@ -413,6 +440,7 @@ class Encoder final : public StreamEncoder {
       }
     }
     boundary_.add_face(named_);
+    if (deferred_) deferred_->add_face(named_);
     ++stats_.faces;
     stats_.corners += n;
     // The face's distinct corners wait for their finalization flags.
@@ -459,6 +487,7 @@ class Encoder final : public StreamEncoder {
   std::vector<StreamIndex> slot_input_;
 
   Boundary boundary_;
+  std::optional<BlockGeometry> deferred_;  // version 6, mode 1: positions at the block's end
   Models models_;
   RangeEncoder encoder_;
   std::uint32_t ops_in_block_ = 0;

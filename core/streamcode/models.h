@@ -88,6 +88,10 @@ struct Models {
     normal_axes.learn(axis_class(rule), axis, d);
   }
 
+  // Version 6, mode 1: the block positions' models (core/geometry's revision 3 rules: the
+  // normal axis, ACROSS and WITHIN selection), continuing from block to block.
+  geometry::GridCoder block_positions{3};
+
   Op previous_op = kStart, op_before = kStart;
   int previous_edge = kEdgeClasses - 1;
   int previous_degree = 0;

@@ -33,6 +33,7 @@
 #include <optional>
 
 #include "core/geometry/geometry.h"
+#include "core/geometry/grid_coder.h"
 #include "core/geometry/normal_axis.h"
 #include "core/stream/stream.h"
 #include "core/streamcode/boundary.h"
@@ -52,6 +53,10 @@ class Positions {
   static Positions floating(unsigned bits);
 
   PositionMode mode() const { return mode_; }
+  // Mode 1: per axis the largest grid value.
+  geometry::GridTop grid_top() const {
+    return {static_cast<std::uint32_t>(top_[0]), static_cast<std::uint32_t>(top_[1]), static_cast<std::uint32_t>(top_[2])};
+  }
   unsigned bits() const { return bits_; }
 
   // Why the input coordinate cannot be coded, or nullptr (checked when the vertex is read).

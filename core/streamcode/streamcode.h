@@ -99,6 +99,11 @@ struct StreamCodeOptions {
   // coding; its guarantee is in core/streamcode/positions.h). 0: lossless float32 (mode 2).
   unsigned bits = 16;
   bool floating = false;               // mode 2 even when the header has a box
+  // On the header box's grid: each block's new positions coded at the block's end (mode 3,
+  // format version 6; core/streamcode/block_geometry.h), predicted from every parallelogram
+  // the block's faces make: 4-12 % smaller files than at each vertex (mode 1), for about 40 %
+  // more decoding work. false: mode 1.
+  bool block_positions = true;
   bool breakdown = false;              // fill StreamCodeStats::bits (costs encoding time)
   std::uint32_t faces_per_block = 8192;  // ops per block (1..2^20)
 };

@@ -75,30 +75,54 @@ TEST(StreamCodeBounded, AFaceOfTheLargestDegreeRoundTrips) {
 // A block's op count says how many ops to decode, but bytes past its end decode as zeros at no
 // cost: a damaged count of 2^20 made the decoder invent ops until the positions' bound.
 // Decoding stops at the first op past the real bytes.
-TEST(StreamCodeBounded, AnOpCountBeyondTheBlocksBytesStopsAtItsEnd) {
+// A file of the holes mesh whose first block claims 2^20 ops (its real ones are 16).
+struct InflatedCount {
+  std::vector<std::uint8_t> bytes, file;
+  std::uint64_t header_end = 0;
+  streamcode::Block block;
+};
+InflatedCount inflated_count(bool block_positions) {
+  InflatedCount out;
   const IndexedMesh mesh = test::generated_mesh(Shape::holes, 120);
   StreamCodeOptions options;
   options.faces_per_block = 16;
-  const std::vector<std::uint8_t> bytes = test::encode_indexed(mesh, options);
-  streamcode::BlockReader reader(bytes, "full.pss");
-  const std::uint64_t header_end = reader.offset();
-  streamcode::Block block;
-  ASSERT_TRUE(reader.next(block));
-  std::vector<std::uint8_t> file(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(header_end));
-  streamcode::append_block(file, streamcode::kMaxBlockOps, block.stream);
-  streamcode::append_end(file, 0, 0);
+  options.block_positions = block_positions;
+  out.bytes = test::encode_indexed(mesh, options);
+  streamcode::BlockReader reader(out.bytes, "full.pss");
+  out.header_end = reader.offset();
+  EXPECT_TRUE(reader.next(out.block));
+  out.file.assign(out.bytes.begin(), out.bytes.begin() + static_cast<std::ptrdiff_t>(out.header_end));
+  streamcode::append_block(out.file, streamcode::kMaxBlockOps, out.block.stream);
+  streamcode::append_end(out.file, 0, 0);
+  return out;
+}
+
+TEST(StreamCodeBounded, AnOpCountBeyondTheBlocksBytesStopsAtItsEnd) {
+  const InflatedCount inflated = inflated_count(false);  // mode 1; mode 3 below
   test::RecordingSink sink;
-  const std::string at = std::to_string(header_end);
-  EXPECT_EQ(test::error_of([&] { decode_stream_code(file, "count.pss", sink); }),
+  const std::string at = std::to_string(inflated.header_end);
+  EXPECT_EQ(test::error_of([&] { decode_stream_code(inflated.file, "count.pss", sink); }),
             "count.pss: byte " + at + ": damaged: the block's 1048576 ops need more than its " +
-                std::to_string(block.stream.size()) + " coded bytes in the block at byte " + at);
+                std::to_string(inflated.block.stream.size()) + " coded bytes in the block at byte " + at);
   // What the real 16 ops give (the end marker's counts then disagree), and at most one op more.
-  std::vector<std::uint8_t> honest(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(header_end));
-  streamcode::append_block(honest, block.ops, block.stream);
+  std::vector<std::uint8_t> honest(inflated.bytes.begin(),
+                                   inflated.bytes.begin() + static_cast<std::ptrdiff_t>(inflated.header_end));
+  streamcode::append_block(honest, inflated.block.ops, inflated.block.stream);
   streamcode::append_end(honest, 0, 0);
   test::RecordingSink first;
   EXPECT_NE(test::error_of([&] { decode_stream_code(honest, "honest.pss", first); }), "");
   EXPECT_LE(sink.events.size(), first.events.size() + 8);
+}
+
+// Mode 3 holds a block's events until its positions are decoded after its ops: the same
+// damaged count stops at the block with none of its events delivered.
+TEST(StreamCodeBounded, AnOpCountBeyondTheBlocksBytesDeliversNothingOfItInModeThree) {
+  const InflatedCount inflated = inflated_count(true);
+  ASSERT_TRUE(streamcode::BlockReader(inflated.bytes, "full.pss").header().block_positions);
+  test::RecordingSink sink;
+  const std::string error = test::error_of([&] { decode_stream_code(inflated.file, "count.pss", sink); });
+  EXPECT_EQ(error.rfind("count.pss: byte " + std::to_string(inflated.header_end) + ": damaged: ", 0), 0u) << error;
+  EXPECT_EQ(sink.events, std::vector<std::string>{"begin"});
 }
 
 // Found by fuzz_pss (UBSan: NaN converted to an integer in the grid): finite corners whose

@@ -119,6 +119,7 @@ TEST(StreamCodeFloat, CostsAboutWhatTheQuantizedModeCostsAtTheSamePrecision) {
   StreamCodeStats quantized, floating;
   StreamCodeOptions options;
   options.faces_per_block = 64;  // as encode_boxless
+  options.block_positions = false;  // mode 1: the same predictions as mode 2
   test::encode_indexed(mesh, options, &quantized);  // 16 bits over the box
   encode_boxless(mesh, 16, &floating);
   const double v = double(quantized.vertices);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/streamcode/container.h"
 #include "tests/core/golden_file.h"
 #include "tests/core/stream_test_util.h"
 #include "tests/core/streamcode_test_support.h"
@@ -131,39 +132,64 @@ TEST(StreamCodeGolden, LosslessTorusDecodesBitExact) {
   test::expect_same_stream(mesh, decoded, 0);
 }
 
-// Older format versions still decode to the same events: version 4 (before the normal axis),
-// version 3 (the narrower op and edge contexts) and version 2 (also activation-order indices,
-// before move to front).
+// Older format versions still decode to the same events: version 5 (positions at each vertex,
+// mode 1), version 4 (before the normal axis), version 3 (the narrower op and edge contexts)
+// and version 2 (also activation-order indices, before move to front).
 TEST(StreamCodeGolden, OlderVersionsStillDecode) {
-  test::RecordingSink v2, v3, v4, v5;
+  test::RecordingSink v2, v3, v4, v5, v6;
   decode_stream_code(read_bytes(golden("golden_hand_v2.pss")), "v2.pss", v2);
   decode_stream_code(read_bytes(golden("golden_hand_v3.pss")), "v3.pss", v3);
   decode_stream_code(read_bytes(golden("golden_hand_v4.pss")), "v4.pss", v4);
-  decode_stream_code(read_bytes(golden("golden_hand.pss")), "v5.pss", v5);
-  EXPECT_EQ(v2.events, v5.events);
-  EXPECT_EQ(v3.events, v5.events);
-  EXPECT_EQ(v4.events, v5.events);
+  decode_stream_code(read_bytes(golden("golden_hand_v5.pss")), "v5.pss", v5);
+  decode_stream_code(read_bytes(golden("golden_hand.pss")), "v6.pss", v6);
+  EXPECT_EQ(v2.events, v6.events);
+  EXPECT_EQ(v3.events, v6.events);
+  EXPECT_EQ(v4.events, v6.events);
+  EXPECT_EQ(v5.events, v6.events);
   const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
-  for (const char* old : {"golden_torus_v2.pss", "golden_torus_v3.pss", "golden_torus_v4.pss"}) {
+  for (const char* old : {"golden_torus_v2.pss", "golden_torus_v3.pss", "golden_torus_v4.pss", "golden_torus_v5.pss"}) {
     SCOPED_TRACE(old);
     const test::DecodedStream decoded = test::decode_all(read_bytes(golden(old)));
     test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
   }
 }
 
-// Version 5 (the normal axis) is what the current encoder writes: the hand stream and the
-// torus differ from their version-4 bytes (the version field and the coded streams), so the
-// goldens above freeze version 5 and not a copy of version 4.
-TEST(StreamCodeGolden, CurrentVersionIsFiveAndDiffersFromFour) {
+// Version 6, mode 3 (positions at each block's end) is what the current encoder writes on a
+// header box: the hand stream and the torus differ from their version-5 bytes (the version,
+// the mode and the coded streams), so the goldens above freeze mode 3 and not a copy of
+// version 5.
+TEST(StreamCodeGolden, CurrentVersionIsSixInModeThreeAndDiffersFromFive) {
   for (const std::string name : {"golden_hand", "golden_torus"}) {
     SCOPED_TRACE(name);
-    const std::vector<std::uint8_t> v5 = read_bytes(golden(name + ".pss")), v4 = read_bytes(golden(name + "_v4.pss"));
-    ASSERT_GE(v5.size(), 6u);
-    ASSERT_GE(v4.size(), 6u);
+    const std::vector<std::uint8_t> v6 = read_bytes(golden(name + ".pss")), v5 = read_bytes(golden(name + "_v5.pss"));
+    ASSERT_GE(v6.size(), 7u);
+    ASSERT_GE(v5.size(), 7u);
+    EXPECT_EQ(v6[4] | v6[5] << 8, 6);
+    EXPECT_EQ(v6[6], 3);
     EXPECT_EQ(v5[4] | v5[5] << 8, 5);
-    EXPECT_EQ(v4[4] | v4[5] << 8, 4);
-    EXPECT_FALSE(std::equal(v5.begin() + 6, v5.end(), v4.begin() + 6, v4.end()));
+    EXPECT_EQ(v5[6], 1);
+    EXPECT_FALSE(std::equal(v6.begin() + 7, v6.end(), v5.begin() + 7, v5.end()));
   }
+}
+
+// Mode 1 (positions at each vertex, StreamCodeOptions::block_positions = false) is still
+// coded exactly as version 5 coded it: the same blocks byte for byte, only the header's
+// version and CRC differ.
+TEST(StreamCodeGolden, ModeOneIsCodedAsInVersionFive) {
+  const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
+  StreamCodeOptions options;
+  options.faces_per_block = 20;
+  options.block_positions = false;
+  const std::vector<std::uint8_t> encoded = test::encode_indexed(mesh, options);
+  const std::vector<std::uint8_t> v5 = read_bytes(golden("golden_torus_v5.pss"));
+  ASSERT_EQ(encoded.size(), v5.size());
+  std::vector<std::size_t> differing;
+  for (std::size_t i = 0; i < v5.size(); ++i)
+    if (encoded[i] != v5[i]) differing.push_back(i);
+  ASSERT_FALSE(differing.empty());
+  EXPECT_EQ(differing.front(), 4u);  // the version's low byte
+  const streamcode::BlockReader reader(v5, "v5");
+  EXPECT_LT(differing.back(), reader.offset()) << "a difference after the header";
 }
 
 }  // namespace

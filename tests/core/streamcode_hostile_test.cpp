@@ -13,13 +13,15 @@
 namespace ps {
 namespace {
 
-// A small file of several blocks: quantized (mode 1), or float (mode 2) at 12 bits or lossless.
-std::vector<std::uint8_t> small_file(bool floating = false, unsigned bits = 16) {
+// A small file of several blocks: quantized with positions per block (mode 3) or per vertex
+// (mode 1), or float (mode 2) at 12 bits or lossless.
+std::vector<std::uint8_t> small_file(bool floating = false, unsigned bits = 16, bool block_positions = true) {
   const IndexedMesh mesh = test::generated_mesh(Shape::holes, 120);
   StreamCodeOptions options;
   options.faces_per_block = 16;
   options.floating = floating;
   options.bits = bits;
+  options.block_positions = block_positions;
   return test::encode_indexed(mesh, options);
 }
 
@@ -48,7 +50,12 @@ std::vector<std::uint64_t> block_ends(const std::vector<std::uint8_t>& bytes) {
 class StreamCodeHostileModes : public ::testing::TestWithParam<int> {
  protected:
   std::vector<std::uint8_t> file() const {
-    return GetParam() == 0 ? small_file() : GetParam() == 1 ? small_file(true, 12) : small_file(true, 0);
+    switch (GetParam()) {
+      case 0: return small_file();
+      case 1: return small_file(true, 12);
+      case 2: return small_file(true, 0);
+      default: return small_file(false, 16, false);
+    }
   }
 };
 
@@ -107,8 +114,11 @@ TEST_P(StreamCodeHostileModes, EveryFlippedByteIsCaughtAtItsBlock) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, StreamCodeHostileModes, ::testing::Values(0, 1, 2), [](const auto& mode) {
-  return std::string(mode.param == 0 ? "quantized" : mode.param == 1 ? "float12" : "lossless");
+INSTANTIATE_TEST_SUITE_P(Modes, StreamCodeHostileModes, ::testing::Values(0, 1, 2, 3), [](const auto& mode) {
+  return std::string(mode.param == 0   ? "quantized_per_block"
+                     : mode.param == 1 ? "float12"
+                     : mode.param == 2 ? "lossless"
+                                       : "quantized_per_vertex");
 });
 
 TEST(StreamCodeHostile, MessagesNameWhatIsWrong) {
@@ -118,10 +128,11 @@ TEST(StreamCodeHostile, MessagesNameWhatIsWrong) {
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 0: not a streaming-coded mesh (expected the magic PSSC)");
   copy = bytes;
   copy[4] = 9;
-  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 4: unsupported streaming-coder version 9 (this build reads versions 2 to 5)");
+  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 4: unsupported streaming-coder version 9 (this build reads versions 2 to 6)");
   copy = bytes;
-  copy[6] = 3;
-  EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 6: unknown position mode 3 (expected 1, quantized, or 2, float)");
+  copy[6] = 4;
+  EXPECT_EQ(decode_damaged(copy).error,
+            "cut.pss: byte 6: unknown position mode 4 (expected 1, quantized, 2, float, or 3, quantized per block)");
   copy = small_file(true, 12);
   copy[7] = 5;
   EXPECT_EQ(decode_damaged(copy).error, "cut.pss: byte 7: float precision bits must be 0 (lossless) or 8..24, not 5");
