@@ -60,21 +60,34 @@
 //             from one) and of (c(i-1), c(i-2), c(i-3)) for later polygon corners (class WITHIN);
 //             points are mode 1's grid integers, mode 2's codes at the current step clamped to
 //             +-2^24. START, LONE and lossless positions keep x y z.
+//   mode 3    (version 6, the default with a header box): mode 1's grid, but no position is
+//             coded with its op. After a block's last op come the positions of every vertex new
+//             in the block, in the order and with the rules of core/geometry's in-core plan
+//             (geometry.h; revision 3: WITHIN, ACROSS from up to four parallelograms with the
+//             encoder's selection, DELTA, NONE, the normal axis) over the block's faces, each
+//             preceded by the triangles (across, from, to) of the earlier blocks' open
+//             half-edges it closed; vertices in no face (LONE) after them in order of
+//             appearance; NONE's reference the position coded last. The models carry over from
+//             block to block (core/streamcode/block_geometry.h). The decoder holds a block's
+//             events until its positions are decoded.
 //
 // ---------------------------------------------------------------------------------------
-// FILE FORMAT (".pss" by convention; little-endian; version 5; version 4 files, without the
-// normal axis, version 3 files, with the narrower op and edge contexts, and version 2 files,
-// whose active order was also the order of activation, still decode; version 1, whose active
-// indices shared one width model, is refused; nothing was released with it)
-//   header   "PSSC", u16 version = 5 (2 to 4 read too), u8 mode = 1 (quantized) or 2
-//            (bounding-box-less float, core/streamcode/positions.h), u8 bits (8..24; mode 2 also 0 = lossless float32),
-//            mode 1 only: 6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
+// FILE FORMAT (".pss" by convention; little-endian; version 6; version 5 files (modes 1 and 2,
+// coded as version 6 codes them), version 4 files, without the normal axis, version 3 files,
+// with the narrower op and edge contexts, and version 2 files, whose active order was also the
+// order of activation, still decode; version 1, whose active indices shared one width model,
+// is refused; nothing was released with it)
+//   header   "PSSC", u16 version = 6 (2 to 5 read too), u8 mode = 1 (quantized), 2
+//            (bounding-box-less float, core/streamcode/positions.h) or 3 (quantized, positions
+//            per block; version 6), u8 bits (8..24; mode 2 also 0 = lossless float32),
+//            modes 1 and 3: 6 x f64 bounding box (min xyz, max xyz), u64 vertex count, u64 face count
 //            (UINT64_MAX = unknown), u32 faces per block (1..2^20), u32 comment count C,
 //            C x (u32 length L, L bytes), u32 CRC-32 of all header bytes before it.
 //   blocks   u32 op count K (1..2^20), u32 byte length L, L bytes of one range-coded stream
 //            (core/coding; the models continue from block to block, the range coder restarts),
 //            u32 CRC-32 of the block's 8 + L bytes before it. The encoder closes a block after
-//            `faces per block` ops (a face with its finalization flags is one op).
+//            `faces per block` ops (a face with its finalization flags is one op), in mode 3
+//            also once its faces hold more than 2^20 corners.
 //   end      u32 0 (a block with no ops), u64 vertices, u64 faces (what the stream held), u32
 //            CRC-32 of the 20 bytes before it.
 // Decoding checks every block's CRC before decoding it and that its ops used exactly its bytes;
