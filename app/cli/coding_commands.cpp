@@ -37,7 +37,7 @@ struct EncodeOptions {
   unsigned bits = 12;
   bool keep_order = false, lossless = false, json = false;
   ProgressOptions progress;
-  bool out_of_core = false, fast_decode = false;
+  bool out_of_core = false, block_positions = false;
   std::string memory = "256M", temp_dir;
 };
 
@@ -54,10 +54,10 @@ int encode(const EncodeOptions& options) {
     // --lossless: the bounding-box-less float coding at 0 bits (float32 bit-exact).
     return encode_streaming({options.input, options.output, options.lossless ? 0u : options.bits, options.json,
                              options.progress, options.out_of_core, options.memory, options.temp_dir,
-                             options.fast_decode});
+                             options.block_positions});
   }
   if (options.out_of_core) throw Error("--out-of-core: only with --coder stream (the other coders hold the mesh)");
-  if (options.fast_decode) throw Error("--fast-decode: only with --coder stream");
+  if (options.block_positions) throw Error("--block-positions: only with --coder stream");
   const SourceMesh source = load_any_mesh(options.input);
   print_warnings(source.warnings);
   ConnectivityOptions coding;
@@ -212,9 +212,9 @@ void add_coding_commands(CLI::App& app, Action& action) {
                            "--coder stream: the file's face order in bounded memory with temporary files");
   encode_command->add_option("--memory", encode_options->memory, "--out-of-core: memory for sorting (default 256M)");
   encode_command->add_option("--temp-dir", encode_options->temp_dir, "--out-of-core: where temporary files go");
-  encode_command->add_flag("--fast-decode", encode_options->fast_decode,
-                           "--coder stream: code each position at its vertex, not at its block's end (larger "
-                           "files, faster decoding)");
+  encode_command->add_flag("--block-positions", encode_options->block_positions,
+                           "--coder stream: code each block's positions at its end, from all its faces' "
+                           "parallelograms (smaller files, slower decoding)");
   encode_command->callback([encode_options, &action] { action = [encode_options] { return encode(*encode_options); }; });
 
   auto decode_options = std::make_shared<DecodeOptions>();

@@ -111,7 +111,7 @@ bool has_stream_code_extension(const std::string& path) {
 int encode_streaming(const StreamEncodeRequest& request) {
   StreamCodeOptions options;
   options.bits = request.bits;
-  options.block_positions = !request.fast_decode;
+  options.block_positions = request.block_positions;
   Progress progress(request.progress);
   const auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<StreamEncoder> encoder = open_stream_encoder(request.output, options);

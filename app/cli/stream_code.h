@@ -21,8 +21,8 @@ struct StreamEncodeRequest {
   // two in-core reading passes (which hold the positions: 24 bytes per vertex).
   bool out_of_core = false;
   std::string memory = "256M", temp_dir;
-  // --fast-decode: positions at each vertex (mode 1) instead of at each block's end (mode 3).
-  bool fast_decode = false;
+  // --block-positions: each block's positions at its end (mode 3) instead of at each vertex.
+  bool block_positions = false;
 };
 int encode_streaming(const StreamEncodeRequest& request);
 

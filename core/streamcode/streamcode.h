@@ -60,7 +60,7 @@
 //             from one) and of (c(i-1), c(i-2), c(i-3)) for later polygon corners (class WITHIN);
 //             points are mode 1's grid integers, mode 2's codes at the current step clamped to
 //             +-2^24. START, LONE and lossless positions keep x y z.
-//   mode 3    (version 6, the default with a header box): mode 1's grid, but no position is
+//   mode 3    (version 6, StreamCodeOptions::block_positions): mode 1's grid, but no position is
 //             coded with its op. After a block's last op come the positions of every vertex new
 //             in the block, in the order and with the rules of core/geometry's in-core plan
 //             (geometry.h; revision 3: WITHIN, ACROSS from up to four parallelograms with the
@@ -114,9 +114,10 @@ struct StreamCodeOptions {
   bool floating = false;               // mode 2 even when the header has a box
   // On the header box's grid: each block's new positions coded at the block's end (mode 3,
   // format version 6; core/streamcode/block_geometry.h), predicted from every parallelogram
-  // the block's faces make: 4-12 % smaller files than at each vertex (mode 1), for about 40 %
-  // more decoding work. false: mode 1.
-  bool block_positions = true;
+  // the block's faces make: 3-12 % smaller files than at each vertex (mode 1), for 40-50 %
+  // more decoding instructions (up to twice the time at 100M faces). Off by default: the
+  // streaming coder's users decode large meshes, and mode 1 keeps SMC's speed.
+  bool block_positions = false;
   bool breakdown = false;              // fill StreamCodeStats::bits (costs encoding time)
   std::uint32_t faces_per_block = 8192;  // ops per block (1..2^20)
 };

@@ -1,7 +1,9 @@
 // The streaming coder (core/streamcode; chapters-5-9 brief section 4) against the SMC
 // numbers and the in-core degree coder: for each mesh, in the file's own face order and after
 // the breadth-first and Hilbert reorders, bytes and bits per vertex at B bits (default 16),
-// encode and decode throughput (million faces per second, best of R runs), the stream width.
+// encode and decode throughput (million faces per second, best of R runs), the stream width;
+// each order in mode 1 (positions at each vertex, the default) and mode 3 ("block positions":
+// at each block's end).
 //
 //   bench_streamcode [--bits B] [--runs R] FILE...
 //   bench_streamcode --decode [--runs R] FILE.pss...   decode throughput of coded files (e.g. the
@@ -58,10 +60,11 @@ void breakdown(const std::string& name, const std::string& order, const ps::Inde
 }
 
 void row(const std::string& name, const std::string& order, const ps::IndexedMesh& mesh, unsigned bits, int runs,
-         bool floating = false) {
+         bool floating = false, bool block_positions = false) {
   ps::StreamCodeOptions options;
   options.bits = bits;
   options.floating = floating;
+  options.block_positions = block_positions;
   std::vector<std::uint8_t> bytes;
   ps::StreamCodeStats stats;
   double encode = 1e30, decode = 1e30;
@@ -142,6 +145,7 @@ int main(int argc, char** argv) {
       const std::string name = file.substr(file.find_last_of('/') + 1);
       ps::IndexedMesh mesh = ps::load_mesh(file).mesh;
       row(name, "file", mesh, bits, runs);
+      row(name, "file, block positions", mesh, bits, runs, false, true);
       // The bounding-box-less float coding at k and k + 1 bits (its step is 2^(floor(log2 L) + 1 - k),
       // between 1 and 2 times L / 2^k, against L / (2^B - 1) here), and lossless float32.
       row(name, "file, float k=" + std::to_string(bits), mesh, bits, runs, true);
@@ -152,6 +156,7 @@ int main(int argc, char** argv) {
         reorder.method = method;
         const ps::IndexedMesh reordered = ps::apply_order(mesh, ps::compute_order(mesh, reorder));
         row(name, std::string(ps::reorder_method_name(method)), reordered, bits, runs);
+        row(name, std::string(ps::reorder_method_name(method)) + ", block positions", reordered, bits, runs, false, true);
       }
       ps::ConnectivityOptions degree;
       degree.geometry.bits = bits;

@@ -63,16 +63,17 @@ TEST(CliStreamCode, AZeroBasedObjStreamsLikeItReadsInCore) {
   EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
 }
 
-// --fast-decode writes mode 1 (positions at each vertex) instead of mode 3 (at each block's
-// end): the same mesh back, a larger file; the other coders refuse the flag.
-TEST(CliStreamCode, FastDecodeCodesPositionsAtEachVertex) {
+// --block-positions writes mode 3 (positions at each block's end) instead of mode 1 (at each
+// vertex): the same mesh back, a smaller file; the other coders refuse the flag.
+TEST(CliStreamCode, BlockPositionsCodePositionsAtEachBlocksEnd) {
   TempDir dir;
   const std::string mesh = dir.path("mesh.ply");
   ASSERT_EQ(run_polystream({"generate", "vdb-sphere", mesh, "--faces", "3000"}).exit_code, 0);
   const std::string per_block = dir.path("block.pss"), per_vertex = dir.path("vertex.pss");
-  ASSERT_EQ(run_polystream({"encode", mesh, per_block, "--coder", "stream", "--bits", "16"}).exit_code, 0);
-  const CommandResult fast = run_polystream({"encode", mesh, per_vertex, "--coder", "stream", "--bits", "16", "--fast-decode"});
-  ASSERT_EQ(fast.exit_code, 0) << fast.err;
+  const CommandResult block =
+      run_polystream({"encode", mesh, per_block, "--coder", "stream", "--bits", "16", "--block-positions"});
+  ASSERT_EQ(block.exit_code, 0) << block.err;
+  ASSERT_EQ(run_polystream({"encode", mesh, per_vertex, "--coder", "stream", "--bits", "16"}).exit_code, 0);
   const std::string block_bytes = read_file(per_block), vertex_bytes = read_file(per_vertex);
   ASSERT_GT(block_bytes.size(), 7u);
   ASSERT_GT(vertex_bytes.size(), 7u);
@@ -84,9 +85,9 @@ TEST(CliStreamCode, FastDecodeCodesPositionsAtEachVertex) {
     const CommandResult same = run_polystream({"compare", mesh, dir.path("back.obj"), "--tolerance", "1.6e-5"});
     EXPECT_EQ(same.exit_code, 0) << same.out;
   }
-  const CommandResult degree = run_polystream({"encode", mesh, dir.path("d.psc"), "--fast-decode"});
+  const CommandResult degree = run_polystream({"encode", mesh, dir.path("d.psc"), "--block-positions"});
   EXPECT_NE(degree.exit_code, 0);
-  EXPECT_NE(degree.err.find("--fast-decode: only with --coder stream"), std::string::npos) << degree.err;
+  EXPECT_NE(degree.err.find("--block-positions: only with --coder stream"), std::string::npos) << degree.err;
 }
 
 TEST(CliStreamCode, ADamagedFileIsAnErrorWithItsByteOffsetAndNoOutput) {

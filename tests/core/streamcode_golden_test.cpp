@@ -36,20 +36,31 @@ const std::vector<std::string> kHandStream = {
     "v 50 50 9", "x 4",         "v 0 200 5", "v 100 200 5", "f 2 3 6 5",   "x 2",       "v 200 0 0",
     "v 200 100 1", "v 300 50 2", "f 3 0 7 9 8", "x 7", "x 9", "x 0", "x 3", "v 7 7 7", "x 8"};
 
+// Mode 1 (the default) and mode 3 (positions per block), each frozen in its golden file.
+struct GoldenMode {
+  const char* suffix;
+  bool block_positions;
+};
+constexpr GoldenMode kQuantizedModes[] = {{"", false}, {"_mode3", true}};
+
 TEST(StreamCodeGolden, HandMadeStreamDecodesToTheSameEvents) {
+  for (const GoldenMode& mode : kQuantizedModes) {
+  SCOPED_TRACE(mode.suffix);
+  const std::string name = std::string("golden_hand") + mode.suffix + ".pss";
   StreamHeader header;
   header.source = "hand.sma";
   header.bounding_box = BoundingBox{{0, 0, 0}, {65535, 65535, 65535}};
   header.comments = {"golden"};
+  StreamCodeOptions options;
+  options.block_positions = mode.block_positions;
   std::vector<std::uint8_t> encoded;
   {
-    const auto encoder = open_stream_encoder(encoded);
+    const auto encoder = open_stream_encoder(encoded, options);
     test::replay(kHandStream, *encoder, header);
   }
-  check_golden("golden_hand.pss", encoded);
+  check_golden(name, encoded);
   test::RecordingSink decoded;
-  decode_stream_code(read_bytes(golden("golden_hand.pss")), "golden_hand.pss",
-                     decoded);
+  decode_stream_code(read_bytes(golden(name)), name, decoded);
   EXPECT_EQ(decoded.header.comments, header.comments);
   // Renumbered in order of first use; flags follow their face in its cycle's order; the unused
   // vertex 4 is coded where it was finalized, input 8's late finalization after the flags, and
@@ -60,17 +71,22 @@ TEST(StreamCodeGolden, HandMadeStreamDecodesToTheSameEvents) {
                                       "v 200 0 0", "v 300 50 2", "v 200 100 1", "f 3 0 7 8 9", "x 3", "x 0", "x 7",
                                       "x 8", "x 9", "v 7 7 7", "end"}))
       << ::testing::PrintToString(decoded.events);
+  }
 }
 
 TEST(StreamCodeGolden, TorusDecodesFaceByFace) {
   const IndexedMesh mesh = test::generated_mesh(Shape::torus, 64);
-  StreamCodeOptions options;
-  options.faces_per_block = 20;
-  const std::vector<std::uint8_t> encoded = test::encode_indexed(mesh, options);
-  check_golden("golden_torus.pss", encoded);
-  const test::DecodedStream decoded =
-      test::decode_all(read_bytes(golden("golden_torus.pss")));
-  test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
+  for (const GoldenMode& mode : kQuantizedModes) {
+    SCOPED_TRACE(mode.suffix);
+    const std::string name = std::string("golden_torus") + mode.suffix + ".pss";
+    StreamCodeOptions options;
+    options.faces_per_block = 20;
+    options.block_positions = mode.block_positions;
+    const std::vector<std::uint8_t> encoded = test::encode_indexed(mesh, options);
+    check_golden(name, encoded);
+    const test::DecodedStream decoded = test::decode_all(read_bytes(golden(name)));
+    test::expect_same_stream(mesh, decoded, test::grid_step(mesh, 16));
+  }
 }
 
 // An incoherent order (faces visited with a stride of 37): most corners are cache misses coded
@@ -83,13 +99,18 @@ TEST(StreamCodeGolden, ShuffledTorusFreezesActiveIndices) {
   const std::size_t faces = torus.face_count();
   ASSERT_NE(faces % 37, 0u);
   for (std::size_t i = 0; i < faces; ++i) shuffled.add_face(torus.face((i * 37) % faces));
-  StreamCodeStats stats;
-  const std::vector<std::uint8_t> encoded = test::encode_indexed(shuffled, {}, &stats);
-  EXPECT_GT(stats.index_codes, faces / 4);
-  check_golden("golden_torus_shuffled.pss", encoded);
-  const test::DecodedStream decoded =
-      test::decode_all(read_bytes(golden("golden_torus_shuffled.pss")));
-  test::expect_same_stream(shuffled, decoded, test::grid_step(shuffled, 16));
+  for (const GoldenMode& mode : kQuantizedModes) {
+    SCOPED_TRACE(mode.suffix);
+    const std::string name = std::string("golden_torus_shuffled") + mode.suffix + ".pss";
+    StreamCodeOptions options;
+    options.block_positions = mode.block_positions;
+    StreamCodeStats stats;
+    const std::vector<std::uint8_t> encoded = test::encode_indexed(shuffled, options, &stats);
+    EXPECT_GT(stats.index_codes, faces / 4);
+    check_golden(name, encoded);
+    const test::DecodedStream decoded = test::decode_all(read_bytes(golden(name)));
+    test::expect_same_stream(shuffled, decoded, test::grid_step(shuffled, 16));
+  }
 }
 
 // Mode 2 (no header box): the hand stream at 12 bits relative to the running box, and the torus
@@ -141,7 +162,7 @@ TEST(StreamCodeGolden, OlderVersionsStillDecode) {
   decode_stream_code(read_bytes(golden("golden_hand_v3.pss")), "v3.pss", v3);
   decode_stream_code(read_bytes(golden("golden_hand_v4.pss")), "v4.pss", v4);
   decode_stream_code(read_bytes(golden("golden_hand_v5.pss")), "v5.pss", v5);
-  decode_stream_code(read_bytes(golden("golden_hand.pss")), "v6.pss", v6);
+  decode_stream_code(read_bytes(golden("golden_hand_mode3.pss")), "v6.pss", v6);
   EXPECT_EQ(v2.events, v6.events);
   EXPECT_EQ(v3.events, v6.events);
   EXPECT_EQ(v4.events, v6.events);
@@ -154,14 +175,17 @@ TEST(StreamCodeGolden, OlderVersionsStillDecode) {
   }
 }
 
-// Version 6, mode 3 (positions at each block's end) is what the current encoder writes on a
-// header box: the hand stream and the torus differ from their version-5 bytes (the version,
-// the mode and the coded streams), so the goldens above freeze mode 3 and not a copy of
-// version 5.
-TEST(StreamCodeGolden, CurrentVersionIsSixInModeThreeAndDiffersFromFive) {
+// Version 6 is what the current encoder writes; in mode 3 (positions at each block's end) the
+// hand stream and the torus differ from their version-5 bytes (the version, the mode and the
+// coded streams), so the mode-3 goldens above freeze mode 3 and not a copy of version 5.
+TEST(StreamCodeGolden, CurrentVersionIsSixAndModeThreeDiffersFromFive) {
   for (const std::string name : {"golden_hand", "golden_torus"}) {
     SCOPED_TRACE(name);
-    const std::vector<std::uint8_t> v6 = read_bytes(golden(name + ".pss")), v5 = read_bytes(golden(name + "_v5.pss"));
+    const std::vector<std::uint8_t> mode1 = read_bytes(golden(name + ".pss"));
+    ASSERT_GE(mode1.size(), 7u);
+    EXPECT_EQ(mode1[4] | mode1[5] << 8, 6);
+    EXPECT_EQ(mode1[6], 1);
+    const std::vector<std::uint8_t> v6 = read_bytes(golden(name + "_mode3.pss")), v5 = read_bytes(golden(name + "_v5.pss"));
     ASSERT_GE(v6.size(), 7u);
     ASSERT_GE(v5.size(), 7u);
     EXPECT_EQ(v6[4] | v6[5] << 8, 6);
