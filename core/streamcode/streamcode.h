@@ -115,8 +115,8 @@ struct StreamCodeOptions {
   // On the header box's grid: each block's new positions coded at the block's end (mode 3,
   // format version 6; core/streamcode/block_geometry.h), predicted from every parallelogram
   // the block's faces make: 3-12 % smaller files than at each vertex (mode 1), for 40-50 %
-  // more decoding instructions (up to twice the time at 100M faces). Off by default: the
-  // streaming coder's users decode large meshes, and mode 1 keeps SMC's speed.
+  // more decoding instructions and about twice the encoding time (docs/streamcode.md). Off by
+  // default: the streaming coder's users decode large meshes, and mode 1 keeps SMC's speed.
   bool block_positions = false;
   bool breakdown = false;              // fill StreamCodeStats::bits (costs encoding time)
   std::uint32_t faces_per_block = 8192;  // ops per block (1..2^20)
