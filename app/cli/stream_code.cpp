@@ -74,6 +74,7 @@ nlohmann::ordered_json stream_code_json(const StreamCodeStats& stats, unsigned b
   report["connectivity_bits"] = stats.connectivity_bits;
   report["geometry_bits"] = stats.geometry_bits;
   report["bits"] = bits;
+  report["position_mode"] = stats.position_mode;
   report["total_bytes"] = stats.bytes;
   report["bpv_connectivity"] = stats.connectivity_bits / vertices;
   report["bpv_geometry"] = stats.geometry_bits / vertices;

@@ -94,6 +94,7 @@ class Encoder final : public StreamEncoder {
       }
     }
     models_.normal_axis = options_.bits != 0;
+    stats_.position_mode = file.floating ? 2 : file.block_positions ? 3 : 1;
     file.vertices = header.vertex_count;
     file.faces = header.face_count;
     file.faces_per_block = options_.faces_per_block;

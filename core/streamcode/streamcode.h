@@ -135,6 +135,8 @@ struct StreamCodeBits {
 
 // What an encoder coded, with the range coder's exact costs.
 struct StreamCodeStats {
+  // The header's position mode: 1 quantized, 2 bounding-box-less float, 3 quantized per block.
+  unsigned position_mode = 0;
   std::uint64_t vertices = 0, faces = 0, corners = 0;
   std::uint64_t start = 0, add = 0, join = 0, fill = 0, lone = 0, late_finalizations = 0;
   std::uint64_t cache_hits = 0, index_codes = 0;  // old vertices (and edges) located

@@ -71,9 +71,12 @@ TEST(CliStreamCode, BlockPositionsCodePositionsAtEachBlocksEnd) {
   ASSERT_EQ(run_polystream({"generate", "vdb-sphere", mesh, "--faces", "3000"}).exit_code, 0);
   const std::string per_block = dir.path("block.pss"), per_vertex = dir.path("vertex.pss");
   const CommandResult block =
-      run_polystream({"encode", mesh, per_block, "--coder", "stream", "--bits", "16", "--block-positions"});
+      run_polystream({"encode", mesh, per_block, "--coder", "stream", "--bits", "16", "--block-positions", "--json"});
   ASSERT_EQ(block.exit_code, 0) << block.err;
-  ASSERT_EQ(run_polystream({"encode", mesh, per_vertex, "--coder", "stream", "--bits", "16"}).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(block.out)["position_mode"], 3);
+  const CommandResult vertex = run_polystream({"encode", mesh, per_vertex, "--coder", "stream", "--bits", "16", "--json"});
+  ASSERT_EQ(vertex.exit_code, 0) << vertex.err;
+  EXPECT_EQ(nlohmann::json::parse(vertex.out)["position_mode"], 1);
   const std::string block_bytes = read_file(per_block), vertex_bytes = read_file(per_vertex);
   ASSERT_GT(block_bytes.size(), 7u);
   ASSERT_GT(vertex_bytes.size(), 7u);
