@@ -98,7 +98,7 @@ class Decoder {
               std::to_string(block_->stream.size()) + " coded bytes");
   }
 
-  // Version 6, mode 1: the block's events wait for its positions.
+  // Mode 3 (version 6): the block's events wait for its positions, decoded after its ops.
   struct Event {
     enum Kind : std::uint8_t { kVertex, kFace, kFinalize } kind;
     std::uint32_t corners;  // a face's: its corners follow the previous face's in event_corners_
@@ -309,7 +309,7 @@ class Decoder {
   Positions positions_;
   Models models_;
   Boundary boundary_;
-  std::optional<BlockGeometry> deferred_;  // version 6, mode 1: positions at the block's end
+  std::optional<BlockGeometry> deferred_;  // mode 3 (version 6): positions at each block's end
   std::vector<Event> events_;
   std::vector<StreamIndex> event_corners_;
   RangeDecoder* decoder_ = nullptr;

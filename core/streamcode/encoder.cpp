@@ -488,7 +488,7 @@ class Encoder final : public StreamEncoder {
   std::vector<StreamIndex> slot_input_;
 
   Boundary boundary_;
-  std::optional<BlockGeometry> deferred_;  // version 6, mode 1: positions at the block's end
+  std::optional<BlockGeometry> deferred_;  // mode 3 (version 6): positions at each block's end
   Models models_;
   RangeEncoder encoder_;
   std::uint32_t ops_in_block_ = 0;
