@@ -13,7 +13,6 @@ void BlockGeometry::begin(const Grid& last) {
   local_of_new_.clear();
   offsets_.assign(1, 0);
   vertices_.clear();
-  new_count_ = 0;
   boundary_.created_edges().clear();
   last_local_ = add_known(last);
 }
@@ -31,7 +30,6 @@ void BlockGeometry::add_new(std::uint32_t slot, const Grid& g) {
   known_[id] = 0;
   slot_of_[id] = slot;
   local_of_new_.push_back(id);
-  ++new_count_;
   if (slot == kNone) return;  // a vertex no face uses
   Vertex& v = boundary_.vertex(slot);
   v.block = boundary_.block;
@@ -56,8 +54,8 @@ void BlockGeometry::add_face(std::span<const std::uint32_t> slots) {
   // The earlier faces across the edges this face closed: their triangles (across, from, to).
   for (const Boundary::Match& match : boundary_.matches()) {
     if (match.block == boundary_.block) continue;  // made in this block: that face is here
-    ghost_ = {add_known(match.across), local(match.from), local(match.to)};
-    add_local_face(ghost_);
+    const std::array<std::uint32_t, 3> ghost{add_known(match.across), local(match.from), local(match.to)};
+    add_local_face(ghost);
   }
   for (const std::uint32_t slot : slots) vertices_.push_back(local(slot));
   offsets_.push_back(static_cast<std::uint32_t>(vertices_.size()));

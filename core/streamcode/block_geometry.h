@@ -1,5 +1,5 @@
 #pragma once
-// Format version 6, mode 1 (quantized): a block's new positions are coded after its ops,
+// Format version 6, mode 3 (quantized per block): a block's new positions are coded after its ops,
 // predicted like core/geometry's in-core positions (geometry.h: WITHIN, ACROSS from several
 // parallelograms with the encoder's selection, DELTA, NONE; the normal axis) over the block's
 // faces and, across its edges that close open half-edges of earlier blocks, those earlier
@@ -36,13 +36,12 @@ class BlockGeometry {
   // A block begins: `last` is the position coded last before it (zero before the first).
   void begin(const Grid& last);
   // A vertex new in this block, now in boundary slot `slot` (kNone: a vertex no face uses, a
-  // LONE op); the encoder knows its grid value,
-  // the decoder passes a placeholder until decode().
+  // LONE op); the encoder knows its grid value, the decoder passes a placeholder until decode().
   void add_new(std::uint32_t slot, const Grid& g);
   // A face of the block, just added to the boundary (its corners' slots in coded order).
   void add_face(std::span<const std::uint32_t> slots);
   // New vertices and local corners so far (the encoder closes a block that grows too large).
-  std::size_t new_vertices() const { return new_count_; }
+  std::size_t new_vertices() const { return local_of_new_.size(); }
   std::size_t corners() const { return vertices_.size(); }
 
   // The block's new positions along the plan: the encoder codes them (`coded` is called after
@@ -76,8 +75,6 @@ class BlockGeometry {
   std::vector<std::uint32_t> slot_of_;       // per local id: the new vertex's slot (kNone: known)
   std::vector<std::uint32_t> local_of_new_;  // the n-th new vertex's local id
   std::vector<std::uint32_t> offsets_{0}, vertices_;  // local faces
-  std::vector<std::uint32_t> ghost_;  // scratch: a known triangle
-  std::size_t new_count_ = 0;
   std::uint32_t last_local_ = 0;
 };
 

@@ -104,11 +104,10 @@ class Decoder {
     std::uint32_t corners;  // a face's: its corners follow the previous face's in event_corners_
     std::uint64_t value;    // a vertex: the block's n-th new one; a finalization: the index
   };
-  void emit_vertex(const Grid& g) {
-    if (!deferred_) {
-      sink_.vertex(positions_.value(g));
-      return;
-    }
+  // A new vertex whose position comes at the block's end (`slot`: kNone for a LONE vertex).
+  void defer_vertex(std::uint32_t slot) {
+    count_position();
+    deferred_->add_new(slot, Grid{});
     events_.push_back({Event::kVertex, 0, deferred_->new_vertices() - 1});
   }
   void emit_face(std::span<const StreamIndex> corners) {
@@ -153,13 +152,8 @@ class Decoder {
     models_.push_op(op);
     switch (op) {
       case kLone: {
-        if (deferred_) {
-          count_position();
-          deferred_->add_new(kNone, Grid{});
-          emit_vertex(Grid{});
-        } else {
-          emit_vertex(decode_position(models_.last_position, Rule::none));
-        }
+        if (deferred_) defer_vertex(kNone);
+        else sink_.vertex(positions_.value(decode_position(models_.last_position, Rule::none)));
         const std::uint64_t index = vertices_++;
         if (models_.lone_final.decode(*decoder_)) emit_finalize(index);
         return;
@@ -204,15 +198,13 @@ class Decoder {
 
   std::uint32_t decode_new(const Grid& prediction, Rule rule, const PlaneCorners* corners = nullptr) {
     if (vertices_ >= 0xFFFFFFFFull) damaged("more vertices than a stream can number");
-    if (deferred_) {  // the position comes at the block's end
-      count_position();
+    if (deferred_) {
       const std::uint32_t slot = boundary_.add_vertex(Grid{}, vertices_++);
-      deferred_->add_new(slot, Grid{});
-      emit_vertex(Grid{});
+      defer_vertex(slot);
       return slot;
     }
     const Grid g = decode_position(prediction, rule, corners);
-    emit_vertex(g);
+    sink_.vertex(positions_.value(g));
     return boundary_.add_vertex(g, vertices_++);
   }
 
